@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -15,8 +14,9 @@
 namespace tumble::testing {
 namespace {
 
+// Every pair runs however slow the build is: a time cap would let a sanitizer build test less
+// than the count this file promises.
 constexpr int kPairs = 100000;
-constexpr double kMaxSeconds = 60.0;  // a safety net for slow machines and sanitizers
 
 class PairGenerator {
 public:
@@ -87,7 +87,6 @@ private:
 
 TEST(ModuleNarrowPhaseFuzz, RandomPairsGiveUnitNormalsAndFinitePoints) {
   PairGenerator generator(11);
-  const auto start = std::chrono::steady_clock::now();
   int done = 0, contacts = 0, failures = 0;
   for (; done < kPairs; ++done) {
     collision::Shape a, b;
@@ -97,7 +96,6 @@ TEST(ModuleNarrowPhaseFuzz, RandomPairsGiveUnitNormalsAndFinitePoints) {
     const std::string problem = checkContact(a, poseA, b, poseB, margin);
     if (!problem.empty() && ++failures <= 5) ADD_FAILURE() << "pair " << done << ": " << problem;
     if (problem.empty() && collision::collide(a, poseA, b, poseB, margin)) ++contacts;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > kMaxSeconds) break;
   }
   EXPECT_EQ(failures, 0);
   // The mix must include plenty of real contacts, or the check proves little.

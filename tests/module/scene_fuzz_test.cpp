@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -23,9 +22,9 @@ namespace {
 
 using Json = nlohmann::json;
 
+// Every input runs however slow the build is: a time cap would let a sanitizer build test less
+// than the count this file promises.
 constexpr int kInputs = 3000;
-// A safety net for slow machines and sanitizers; the seeded sequence is the same either way.
-constexpr double kMaxSeconds = 60.0;
 
 std::string readFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -163,7 +162,6 @@ TEST(ModuleSceneFuzz, MutatedSceneFilesParseOrThrowSceneErrors) {
   for (const std::string& text : originals) ASSERT_EQ(checkSceneText(text), "") << "an unmodified scene";
 
   SceneMutator mutator(7);
-  const auto start = std::chrono::steady_clock::now();
   int done = 0, failures = 0;
   for (; done < kInputs; ++done) {
     const std::string input = mutator.mutate(originals[static_cast<std::size_t>(done) % originals.size()]);
@@ -171,7 +169,6 @@ TEST(ModuleSceneFuzz, MutatedSceneFilesParseOrThrowSceneErrors) {
     if (!problem.empty() && ++failures <= 5) {
       ADD_FAILURE() << "input " << done << ": " << problem << "\n  input starts: " << input.substr(0, 300);
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > kMaxSeconds) break;
   }
   EXPECT_EQ(failures, 0);
   std::printf("scene fuzz: %d inputs\n", done);
