@@ -14,6 +14,7 @@ tumble_test_suite(tumble_unit_tests
   unit/quaternion_test.cpp
   unit/bad_input_test.cpp
   unit/body_id_test.cpp
+  unit/mass_limits_test.cpp
 )
 
 tumble_test_suite(tumble_dynamics_tests
@@ -29,6 +30,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/rolling_resistance_test.cpp
   dynamics/sleep_test.cpp
   dynamics/closed_box_test.cpp
+  dynamics/step_limits_test.cpp
 )
 add_subdirectory(collision)
 add_subdirectory(scenes)

@@ -96,7 +96,8 @@ void CollisionWorld::update() {
   // Broadphase: one refit for every pose written since the last update.
   impl.broadphase.update();
   impl.rawPairs.clear();
-  impl.broadphase.collectPairs(
+  m_budget = {};
+  m_budget.pairsLimited = impl.broadphase.collectPairs(
       [&](ColliderId a, ColliderId b) {
         const Collider& ca = impl.colliders.at(a);
         const Collider& cb = impl.colliders.at(b);
@@ -108,7 +109,7 @@ void CollisionWorld::update() {
         }
         return (ca.group & cb.mask) != 0 && (cb.group & ca.mask) != 0;
       },
-      impl.rawPairs);
+      kMaxCandidatePairs, impl.rawPairs);
   std::sort(impl.rawPairs.begin(), impl.rawPairs.end());
   impl.rawPairs.erase(std::unique(impl.rawPairs.begin(), impl.rawPairs.end()), impl.rawPairs.end());
 
@@ -117,6 +118,10 @@ void CollisionWorld::update() {
   fresh.clear();
   fresh.reserve(impl.rawPairs.size());  // every manifold comes from one candidate pair
   for (const auto& [idA, idB] : impl.rawPairs) {
+    if (fresh.size() == kMaxManifolds) {
+      m_budget.manifoldsLimited = true;
+      break;
+    }
     const Collider& ca = impl.colliders.at(idA);
     const Collider& cb = impl.colliders.at(idB);
     m_candidates.push_back({idA, idB, ca.owner, cb.owner});

@@ -223,6 +223,8 @@ public:
 struct PairCollector {
   const std::function<bool(ColliderId, ColliderId)>* accept;
   std::vector<std::pair<ColliderId, ColliderId>>* out;
+  std::size_t limit;
+  bool stopped = false;
 };
 
 bool collectPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
@@ -235,7 +237,9 @@ bool collectPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* dat
   if ((*collector->accept)(a, b)) {
     collector->out->emplace_back(a, b);
   }
-  return false;  // never stop early
+  // Returning true ends FCL's traversal: a heap of bodies at one point has n^2 / 2 pairs.
+  collector->stopped = collector->out->size() >= collector->limit;
+  return collector->stopped;
 }
 
 }  // namespace
@@ -279,10 +283,13 @@ void FclBroadphase::update() {
   m_impl->manager.update();
 }
 
-void FclBroadphase::collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept,
+bool FclBroadphase::collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept,
+                                 std::size_t limit,
                                  std::vector<std::pair<ColliderId, ColliderId>>& out) const {
-  PairCollector collector{&accept, &out};
+  PairCollector collector{&accept, &out, out.size() + limit};
+  if (limit == 0) return true;
   m_impl->manager.collide(&collector, collectPair);
+  return collector.stopped;
 }
 
 }  // namespace tumble::collision::detail

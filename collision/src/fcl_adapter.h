@@ -59,8 +59,10 @@ public:
   /// One refit of the whole tree: FCL's per-object update is far slower.
   void update();
   /// Appends every pair of overlapping boxes that `accept` lets through, each once, a < b,
-  /// in FCL's traversal order (the caller sorts).
-  void collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept,
+  /// in FCL's traversal order (the caller sorts), stopping after `limit` of them. Returns
+  /// whether it stopped there (more pairs may exist). The traversal order depends only on the
+  /// tree's history, so the pairs kept are the same on every run.
+  bool collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept, std::size_t limit,
                     std::vector<std::pair<ColliderId, ColliderId>>& out) const;
 
 private:

@@ -76,6 +76,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
                                           2.0 * kMaxHertzPerSubstepRate / h),
                                  settings.contactDampingRatio, h);
   constraints_.clear();
+  constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
   for (collision::Manifold& m : manifolds) {
     Body* a = bodies[static_cast<std::size_t>(m.ownerA >> 32)];

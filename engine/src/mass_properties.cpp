@@ -1,6 +1,8 @@
 #include "tumble/mass_properties.h"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "tumble/error.h"
@@ -12,6 +14,56 @@ void requirePositive(double value, const char* field, const char* what) {
   if (!std::isfinite(value) || value <= 0.0) {
     detail::throwField(field, value, std::string(what) + " must be a finite number greater than zero");
   }
+}
+
+// `field = value` is what the caller gave (a mass or a density); `mass` is what it comes to.
+void requireMassInRange(double mass, const std::string& field, double value) {
+  if (mass < kMinMass || mass > kMaxMass) {
+    std::ostringstream reason;
+    reason << "gives a mass of " << std::setprecision(17) << mass << " kg, outside the accepted ["
+           << kMinMass << ", " << kMaxMass << "] kg";
+    detail::throwField(field, value, reason.str());
+  }
+}
+
+// Checked after the formulas: a legal mass on a legal size can still give a moment whose inverse
+// is not a normal double (1e-12 kg on a 1e-20 m sphere).
+void requireMomentsInRange(const Vec3& moments, const std::string& field, double value) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(moments[i] >= kMinMoment && moments[i] <= kMaxMoment)) {
+      std::ostringstream reason;
+      reason << "gives a principal moment of " << std::setprecision(17) << moments[i]
+             << " kg m^2 about axis " << i << ", outside the accepted [" << kMinMoment << ", "
+             << kMaxMoment << "] kg m^2";
+      detail::throwField(field, value, reason.str());
+    }
+  }
+}
+
+MassProperties formulaFor(const collision::Shape& shape, MassDistribution distribution,
+                          double mass) {
+  if (const auto* sphere = std::get_if<collision::Sphere>(&shape)) {
+    return distribution == MassDistribution::ThinShell ? hollowSphereMass(mass, sphere->radius)
+                                                       : solidSphereMass(mass, sphere->radius);
+  }
+  if (distribution == MassDistribution::ThinShell) {
+    throw Error(std::string("mass_distribution = thin_shell: only a sphere can be a thin shell, not a ") +
+                collision::shapeName(shape));
+  }
+  if (const auto* box = std::get_if<collision::Box>(&shape)) {
+    return solidCuboidMass(mass, box->halfExtents);
+  }
+  const auto& cone = std::get<collision::Cone>(shape);
+  return solidConeMass(mass, cone.radius, cone.height);
+}
+
+// The one path both entry points take, so that a density is blamed for the mass it implies.
+MassProperties checkedProperties(const collision::Shape& shape, MassDistribution distribution,
+                                 double mass, const char* field, double value) {
+  requireMassInRange(mass, field, value);
+  const MassProperties properties = formulaFor(shape, distribution, mass);
+  requireMomentsInRange(properties.principalInertia, field, value);
+  return properties;
 }
 
 }  // namespace
@@ -41,19 +93,7 @@ MassProperties massPropertiesOf(const collision::Shape& shape, MassDistribution 
                                 double mass) {
   collision::validate(shape);
   requirePositive(mass, "mass", "a mass");
-  if (const auto* sphere = std::get_if<collision::Sphere>(&shape)) {
-    return distribution == MassDistribution::ThinShell ? hollowSphereMass(mass, sphere->radius)
-                                                       : solidSphereMass(mass, sphere->radius);
-  }
-  if (distribution == MassDistribution::ThinShell) {
-    throw Error(std::string("mass_distribution = thin_shell: only a sphere can be a thin shell, not a ") +
-                collision::shapeName(shape));
-  }
-  if (const auto* box = std::get_if<collision::Box>(&shape)) {
-    return solidCuboidMass(mass, box->halfExtents);
-  }
-  const auto& cone = std::get<collision::Cone>(shape);
-  return solidConeMass(mass, cone.radius, cone.height);
+  return checkedProperties(shape, distribution, mass, "mass", mass);
 }
 
 MassProperties massPropertiesFromDensity(const collision::Shape& shape,
@@ -63,20 +103,23 @@ MassProperties massPropertiesFromDensity(const collision::Shape& shape,
   if (distribution == MassDistribution::ThinShell) {
     throw Error("density: a thin shell has no volume, so give its mass instead");
   }
-  const double mass = density * collision::volume(shape);
-  if (!std::isfinite(mass) || mass <= 0.0) {
-    detail::throwField("density", density, "density times volume is not a usable mass");
-  }
-  return massPropertiesOf(shape, distribution, mass);
+  return checkedProperties(shape, distribution, density * collision::volume(shape), "density",
+                           density);
 }
 
 void validate(const MassProperties& properties, const char* field) {
   const std::string prefix(field);
   requirePositive(properties.mass, (prefix + ".mass").c_str(), "a mass");
+  requireMassInRange(properties.mass, prefix + ".mass", properties.mass);
   const Vec3& moments = properties.principalInertia;
   for (int i = 0; i < 3; ++i) {
-    requirePositive(moments[i], (prefix + ".principal_inertia[" + std::to_string(i) + "]").c_str(),
-                    "a principal moment");
+    const std::string field = prefix + ".principal_inertia[" + std::to_string(i) + "]";
+    requirePositive(moments[i], field.c_str(), "a principal moment");
+    if (moments[i] < kMinMoment || moments[i] > kMaxMoment) {
+      std::ostringstream reason;
+      reason << "outside the accepted [" << kMinMoment << ", " << kMaxMoment << "] kg m^2";
+      detail::throwField(field, moments[i], reason.str());
+    }
   }
   for (int i = 0; i < 3; ++i) {
     const double others = moments[(i + 1) % 3] + moments[(i + 2) % 3];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -188,6 +189,19 @@ void World::addTorque(BodyId id, const Vec3& torque) {
   if (!torque.isZero(0.0)) wakeBody(b);
 }
 
+void World::clearForces(BodyId id) {
+  Body& b = mutableBody(id);
+  b.force_.setZero();
+  b.torque_.setZero();
+}
+
+void World::clearForces() {
+  for (Slot& slot : slots_) {
+    slot.body.force_.setZero();
+    slot.body.torque_.setZero();
+  }
+}
+
 void World::applyLinearImpulse(BodyId id, const Vec3& impulse) {
   applyImpulseAtPosition(id, impulse, body(id).position());
 }
@@ -251,27 +265,57 @@ void World::step(double dt) {
   saveMotion();
   collision_.saveContactState(savedContacts_);
   const StepProfile savedProfile = profile_;
+  const StepWarnings savedWarnings = warnings_;
   const std::size_t savedPoints = solvedPoints_;
   const double savedSubstep = lastSubstep_;
-  try {
-    solveStep(dt);
-    applyDamping(dt);
-    sendRestingIslandsToSleep(dt);
-    checkFinite();
-  } catch (...) {
+  bool collidersMoved = false;  // a step in pieces moves the colliders between them
+  const auto undo = [&] {
     restoreMotion();
+    if (collidersMoved) syncColliderPoses();
     collision_.restoreContactState(savedContacts_);
     solver_->setPasses(solverPasses_);
     profile_ = savedProfile;
+    warnings_ = savedWarnings;
     solvedPoints_ = savedPoints;
     lastSubstep_ = savedSubstep;
+  };
+  try {
+    // Each piece collides again, so a step of 1 s keeps its contacts as twenty of 50 ms would;
+    // damping and sleeping see the whole step, so per-frame damping stays per call.
+    const int pieces = static_cast<int>(std::ceil(dt / kLongestContactStep));
+    warnings_ = {};
+    StepProfile total;
+    for (int piece = 0; piece < pieces; ++piece) {
+      if (piece > 0) {
+        syncColliderPoses();
+        collidersMoved = true;
+      }
+      solveStep(dt / pieces);
+      total.collide += profile_.collide;
+      total.prepare += profile_.prepare;
+      total.integrate += profile_.integrate;
+      total.solve += profile_.solve;
+      total.relax += profile_.relax;
+      total.total += profile_.total;
+    }
+    profile_ = total;
+    applyDamping(dt);
+    sendRestingIslandsToSleep(dt);
+    checkFinite();
+  } catch (const Error&) {
+    undo();
     throw;
+  } catch (const std::bad_alloc&) {
+    // The rollback copies were made before the step, so undoing allocates nothing new.
+    undo();
+    throw Error("step: ran out of memory (" + std::to_string(liveBodies_) +
+                " bodies); the world was left as it was");
+  } catch (const std::exception& e) {
+    undo();
+    throw Error(std::string("step: ") + e.what() + "; the world was left as it was");
   }
   solverPasses_ = solver_->passes();
-  for (Slot& slot : slots_) {
-    slot.body.force_.setZero();
-    slot.body.torque_.setZero();
-  }
+  clearForces();
   // Colliders follow their bodies at once, so that ray casts between steps see current poses.
   syncColliderPoses();
   time_ += dt;
@@ -291,17 +335,31 @@ void World::updateContacts() { collision_.update(); }
 // Contacts must be found before the surfaces meet, or a fast body passes through a thin one in a
 // single step: the margin covers how far any point of any body can travel in this step.
 void World::reachSpeculativeMargin(double dt) {
+  // Capped: past it (120 m/s at 60 Hz) the margin would pull every pair of a scene into the
+  // narrowphase, and a body that fast needs continuous collision instead. Such bodies are
+  // counted, so that a missed contact is reported rather than silent.
+  const double coveredSpeed = (kMaxSpeculativeMargin - kBaseSpeculativeMargin) / (1.25 * dt);
   double fastest = 0.0;
-  for (const Slot& slot : slots_) {
+  std::size_t fastBodies = 0;
+  for (std::uint32_t i = 0; i < slots_.size(); ++i) {
+    const Slot& slot = slots_[i];
     if (!slot.alive || slot.body.type_ == BodyType::Static) continue;
     const Body& b = slot.body;
     const collision::Aabb box = collision_.worldAabb(b.collider_);
     const double reach = 0.5 * (box.max - box.min).norm();
-    fastest = std::max(fastest, b.linearVelocity_.norm() + b.angularVelocity_.norm() * reach);
+    const double speed = b.linearVelocity_.norm() + b.angularVelocity_.norm() * reach;
+    if (speed > coveredSpeed) {
+      ++fastBodies;
+      if (speed > warnings_.fastestSpeed) {
+        warnings_.fastestSpeed = speed;
+        warnings_.fastestBody = BodyId{i, slot.generation};
+      }
+    }
+    fastest = std::max(fastest, speed);
   }
+  // A step taken in pieces counts a body once, not once a piece.
+  warnings_.fastBodies = std::max(warnings_.fastBodies, fastBodies);
   collision::CollisionSettings settings = collision_.settings();
-  // Capped: past it (120 m/s at 60 Hz) the margin would pull every pair of a scene into the
-  // narrowphase, and a body that fast needs continuous collision instead.
   const double wanted = std::min(1.25 * fastest * dt + kBaseSpeculativeMargin, kMaxSpeculativeMargin);
   if (std::abs(wanted - settings.speculativeMargin) > 0.25 * settings.speculativeMargin) {
     settings.speculativeMargin = wanted;
@@ -365,6 +423,8 @@ void World::solveStep(double dt) {
 
   reachSpeculativeMargin(dt);
   updateContacts();
+  warnings_.pairsLimited |= collision_.budget().pairsLimited;
+  warnings_.manifoldsLimited |= collision_.budget().manifoldsLimited;
   wakeTouchedIslands();
   profile.collide = millisecondsSince(mark);
 
@@ -482,15 +542,20 @@ void World::checkFinite() const {
     if (!slots_[i].alive) continue;
     const char* what = nullptr;
     // Velocities first: a runaway velocity is the cause, a runaway position its consequence.
+    const char* cause = "forces, impulses or velocities too large";
     if (!b.linearVelocity_.allFinite()) what = "a non-finite linear velocity";
     else if (!b.angularVelocity_.allFinite()) what = "a non-finite angular velocity";
     else if (!b.position_.allFinite()) what = "a non-finite position";
-    else if (b.position_.cwiseAbs().maxCoeff() > kMaxCoordinate) what = "a position beyond 1e7 m";
-    else if (!b.orientation_.coeffs().allFinite()) what = "a non-finite orientation";
+    else if (b.position_.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      // A finite state that merely left the world (a body falling forever) is no overflow.
+      what = "a position beyond the world's bounds (1e7 m on an axis)";
+      cause = "it left the world: destroy it, or give it something to land on";
+    } else if (!b.orientation_.coeffs().allFinite()) what = "a non-finite orientation";
     if (what) {
       std::ostringstream message;
-      message << "step: body '" << b.name_ << "' (index " << i << ") would get " << what
-              << " (forces, impulses or velocities too large); the world was left as it was";
+      message << "step: body '" << b.name_ << "' (index " << i << ") would get " << what << " ("
+              << cause << "); the world was left as it was, forces added for this step included"
+              << " (clearForces drops them)";
       throw Error(message.str());
     }
   }

@@ -127,7 +127,8 @@ TEST(Impulses, StaticAndKinematicBodiesIgnoreForces) {
   world.applyLinearImpulse(mover, Vec3(0, 100, 0));
   world.step(0.5);
   EXPECT_EQ(world.body(ground).position(), Vec3(1.0, 2.0, -0.5));
-  EXPECT_TRUE(world.body(mover).position().isApprox(Vec3(1.5, 2.0, -0.5), 1e-15));
+  // 0.5 s is taken as ten pieces of eight substeps: 80 additions leave about 1e-14 of round-off.
+  EXPECT_TRUE(world.body(mover).position().isApprox(Vec3(1.5, 2.0, -0.5), 1e-13));
   EXPECT_EQ(world.body(mover).linearVelocity(), Vec3(1.0, 0.0, 0.0));
 }
 

@@ -41,7 +41,7 @@ TEST(ModuleRobustness, ABodyFlungBeyondTheWorldsExtentIsRefusedByTheStep) {
   def.position = Vec3(0.0, 0.0, 9.9e6);
   def.linearVelocity = Vec3(0.0, 0.0, 1e7);  // reaches 1e7 m within one step
   const BodyId comet = world.createBody(def);
-  EXPECT_TRUE(throwsErrorMentioning([&] { world.step(1.0 / 60.0); }, {"comet", "beyond 1e7 m"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { world.step(1.0 / 60.0); }, {"comet", "beyond the world's bounds"}));
   EXPECT_EQ(world.body(comet).position(), def.position);  // restored
 }
 

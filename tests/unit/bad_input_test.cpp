@@ -170,10 +170,15 @@ TEST_F(BadInput, UnknownOrDestroyedBodyId) {
 
 TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
   // Finite inputs can still overflow: a huge but finite velocity and force sum to infinity.
-  world.applyLinearImpulse(crate, Vec3(1e308, 0.0, 0.0));
-  world.addForce(crate, Vec3(1e308, 0.0, 0.0));
+  world.applyLinearImpulse(crate, Vec3(1.7e308, 0.0, 0.0));
+  world.addForce(crate, Vec3(1.7e308, 0.0, 0.0));
   before = fingerprint(world);
-  expectRejected([&] { world.step(1.0); }, {"crate", "non-finite", "linear velocity"});
+  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "non-finite", "linear velocity"});
+  // The refused step kept the force; dropping it lets the world go on.
+  world.clearForces(crate);
+  world.setLinearVelocity(crate, Vec3::Zero());
+  EXPECT_NO_THROW(world.step(1.0 / 60.0));
+  EXPECT_TRUE(world.body(crate).linearVelocity().allFinite());
 }
 
 TEST_F(BadInput, AccumulatorsThatWouldOverflowAreRefused) {

@@ -16,6 +16,16 @@ struct MassProperties {
   Vec3 principalInertia = Vec3::Constant(1.0);     ///< kg m^2, about the centre of mass
 };
 
+/// Accepted masses, kg. Wide enough for a grain of dust and a ship, narrow enough that the
+/// inverse mass, the impulse m v and the energy m v^2 / 2 stay finite for every speed and size the
+/// world accepts: a 1e308 kg body on the floor would need an impulse beyond the largest double.
+inline constexpr double kMinMass = 1e-12;
+inline constexpr double kMaxMass = 1e15;
+/// Accepted principal moments, kg m^2: the heaviest body at the largest size stays below the top
+/// bound (1e15 kg at 2e5 m is 7e24), and the inverse of the bottom one stays a normal double.
+inline constexpr double kMinMoment = 1e-40;
+inline constexpr double kMaxMoment = 1e30;
+
 /// How mass is spread over a shape. A thin shell exists for spheres only.
 enum class MassDistribution { Solid, ThinShell };
 
@@ -26,18 +36,21 @@ MassProperties solidCuboidMass(double mass, const Vec3& halfExtents);  ///< I_x 
 /// I_perp = 3/20 m r^2 + 3/80 m h^2.
 MassProperties solidConeMass(double mass, double radius, double height);
 
-/// Mass properties of `shape` with the given total mass. Throws tumble::Error for a non-positive
-/// or non-finite mass or size, or a thin shell on anything but a sphere.
+/// Mass properties of `shape` with the given total mass. Throws tumble::Error for a mass outside
+/// [kMinMass, kMaxMass], a non-positive or non-finite size, moments outside
+/// [kMinMoment, kMaxMoment], or a thin shell on anything but a sphere.
 MassProperties massPropertiesOf(const collision::Shape& shape, MassDistribution distribution,
                                 double mass);
 
 /// Mass properties of a solid `shape` of uniform density (kg/m^3). A thin shell has no volume, so
-/// it takes a mass, not a density.
+/// it takes a mass, not a density. Throws tumble::Error, naming the density, when density times
+/// volume falls outside [kMinMass, kMaxMass] or the moments outside [kMinMoment, kMaxMoment].
 MassProperties massPropertiesFromDensity(const collision::Shape& shape,
                                          MassDistribution distribution, double density);
 
-/// Throws tumble::Error unless the mass and the moments are finite and positive and the moments
-/// satisfy the triangle inequality that every real body obeys (I_a + I_b >= I_c).
+/// Throws tumble::Error unless the mass is in [kMinMass, kMaxMass], the moments are in
+/// [kMinMoment, kMaxMoment] and they satisfy the triangle inequality that every real body obeys
+/// (I_a + I_b >= I_c).
 void validate(const MassProperties& properties, const char* field = "mass_properties");
 
 }  // namespace tumble

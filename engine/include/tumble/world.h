@@ -30,6 +30,22 @@ struct StepProfile {
   double total = 0.0;      ///< the whole step
 };
 
+/// What the last step had to leave out or could not promise. All clear in a healthy scene; a
+/// demo or game should show it when it is not, since each item is a contact that may be missed.
+struct StepWarnings {
+  /// Candidate pairs reached collision::kMaxCandidatePairs: some overlapping pairs went unexamined.
+  bool pairsLimited = false;
+  /// Touching pairs reached collision::kMaxManifolds: some contacts were left out.
+  bool manifoldsLimited = false;
+  /// Bodies whose travel this step exceeded the largest speculative margin, so they may pass
+  /// through a thin body unseen (beyond about 120 m/s at 60 Hz).
+  std::size_t fastBodies = 0;
+  BodyId fastestBody;          ///< the fastest of them (invalid when there are none)
+  double fastestSpeed = 0.0;   ///< m/s, its speed (linear plus angular times its reach)
+  /// Whether any of the above happened.
+  bool any() const { return pairsLimited || manifoldsLimited || fastBodies > 0; }
+};
+
 /// Bodies, their colliders and contacts, advanced together by fixed time steps.
 class World {
 public:
@@ -72,6 +88,11 @@ public:
   void applyImpulseAtPosition(BodyId id, const Vec3& impulse, const Vec3& worldPoint);
   /// N m s: changes the angular velocity at once.
   void applyAngularImpulse(BodyId id, const Vec3& impulse);
+  /// Drops the forces and torques added to the body since the last step. A refused step keeps
+  /// them (it leaves the world as it was), so this is the way out of a force that is too large.
+  void clearForces(BodyId id);
+  /// Drops the forces and torques added to every body since the last step.
+  void clearForces();
 
   /// Moves the body (position in m, of the centre of mass; orientation unit, body to world).
   void setPose(BodyId id, const Pose& pose);
@@ -122,9 +143,12 @@ public:
   const collision::CollisionWorld& collisionWorld() const { return collision_; }
 
   /// Advances the world by `dt` seconds (0 < dt <= kMaxTimeStep). If the step would leave any
-  /// body with a non-finite state, the whole world (bodies, contacts, solver) is put back as it
-  /// was and tumble::Error names the body.
+  /// body with a non-finite state or beyond kMaxCoordinate, or runs out of memory, the whole
+  /// world (bodies, contacts, solver, pending forces) is put back as it was and tumble::Error
+  /// names the body and the cause. Nothing else is ever thrown.
   void step(double dt);
+  /// What the last step left out or could not promise (budgets, tunnelling).
+  const StepWarnings& warnings() const { return warnings_; }
 
   /// ms per stage of the last step.
   const StepProfile& profile() const { return profile_; }
@@ -187,6 +211,7 @@ private:
   std::vector<std::uint32_t> islandParent_;  // union-find over slots, rebuilt every step
   std::unique_ptr<detail::ImpulseSolver> solver_;
   StepProfile profile_;
+  StepWarnings warnings_;
   std::size_t solvedPoints_ = 0;
   double lastSubstep_ = 0.0;  // s, h of the last step, to turn impulses into forces
   double time_ = 0.0;

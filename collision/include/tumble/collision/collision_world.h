@@ -20,6 +20,20 @@
 
 namespace tumble::collision {
 
+/// Most candidate pairs one update() examines. Bodies heaped at one point make n^2 / 2 pairs
+/// (50 million for 10,000 bodies); past this the rest are skipped for that update and
+/// `budget().pairsLimited` says so. A settled pile has about three pairs per body.
+inline constexpr std::size_t kMaxCandidatePairs = std::size_t{1} << 17;
+/// Most manifolds one update() keeps (up to kMaxManifoldPoints points each); the rest are
+/// dropped for that update and `budget().manifoldsLimited` says so.
+inline constexpr std::size_t kMaxManifolds = std::size_t{1} << 16;
+
+/// Whether the last update() reached a budget and so left contacts out.
+struct UpdateBudget {
+  bool pairsLimited = false;      ///< kMaxCandidatePairs reached: some overlapping pairs unexamined
+  bool manifoldsLimited = false;  ///< kMaxManifolds reached: some touching pairs dropped
+};
+
 /// Everything needed to add a collider.
 struct ColliderDef {
   Shape shape = Sphere{};       ///< its geometry, sizes in m
@@ -69,8 +83,11 @@ public:
   /// The collider's world AABB (not inflated by the margin).
   Aabb worldAabb(ColliderId id) const;
 
-  /// Broadphase, narrowphase, manifolds, persistence and events for the current poses.
+  /// Broadphase, narrowphase, manifolds, persistence and events for the current poses, within
+  /// kMaxCandidatePairs and kMaxManifolds.
   void update();
+  /// Which budgets the last update() reached.
+  const UpdateBudget& budget() const { return m_budget; }
 
   /// Sorted by (a, b). The solver may write the impulses of the points back.
   const std::vector<Manifold>& manifolds() const { return m_manifolds; }
@@ -116,6 +133,7 @@ private:
   std::vector<ContactPair> m_candidates;
   std::vector<Manifold> m_manifolds;
   std::vector<ContactPair> m_begin, m_persist, m_end;
+  UpdateBudget m_budget;
 };
 
 }  // namespace tumble::collision
