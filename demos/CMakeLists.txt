@@ -2,10 +2,12 @@ add_executable(tumble
   tumble_cli.cpp
   csv_recorder.cpp
   command_args.cpp
+  output_files.cpp
   progress_bar.cpp
   run_command.cpp
   run_options.cpp
   scene_catalog.cpp
+  terminal_text.cpp
 )
 target_link_libraries(tumble PRIVATE tumble::engine tumble_options)
 # Built-in scenes are read from the source tree, so an edited .json runs without a rebuild.

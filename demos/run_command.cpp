@@ -1,13 +1,17 @@
 #include "run_command.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "csv_recorder.h"
+#include "output_files.h"
 #include "progress_bar.h"
 #include "scene_catalog.h"
+#include "terminal_text.h"
 #include "tumble/scene.h"
 #include "viewer/snapshot.h"
 
@@ -28,6 +32,12 @@ Totals totals(const World& world) {
 }
 
 void printVector(const char* label, const Vec3& v) {
+  // Sums and products of finite values can overflow (the angular momentum of a body spinning
+  // near the largest double); NaN or inf components would say nothing about why.
+  if (!v.allFinite()) {
+    std::printf("  %-24s overflows a double\n", label);
+    return;
+  }
   std::printf("  %-24s (%+.9f, %+.9f, %+.9f)\n", label, v.x(), v.y(), v.z());
 }
 
@@ -51,7 +61,10 @@ public:
     aligned_ = nowAligned;
   }
   void print(const World& world) const {
-    if (id_) std::printf("  '%s' local y axis reversals %d\n", world.body(*id_).name().c_str(), count_);
+    if (id_) {
+      std::printf("  '%s' local y axis reversals %d\n", printable(world.body(*id_).name()).c_str(),
+                  count_);
+    }
   }
 
 private:
@@ -62,10 +75,53 @@ private:
   int count_ = 0;
 };
 
+// Below this fraction of the end value a start value is rounding noise or nothing at all, and a
+// change relative to it says nothing.
+constexpr double kNegligibleStart = 1e-12;
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+// Why a change relative to `start` would mean nothing, or empty when it means something.
+std::string noRelativeChange(double start, double end) {
+  if (start == 0.0) return "it starts at 0";
+  if (std::abs(start) <= kNegligibleStart * std::abs(end)) return "it starts at nearly 0";
+  return "";
+}
+
+// A scalar's change from `start` to `end`: absolute, and relative where that means something.
+std::string describeChange(double start, double end, const char* unit, const char* what) {
+  if (!std::isfinite(start) || !std::isfinite(end)) {
+    return std::string("change undefined: ") + what + " overflows a double";
+  }
+  const std::string change = format("change %+.3e ", end - start) + unit;
+  if (const std::string why = noRelativeChange(start, end); !why.empty()) {
+    return change + "; relative change undefined: " + why;
+  }
+  return change + format(", relative change %+.3e", (end - start) / std::abs(start));
+}
+
+// The same for the angular momentum, by the norm of its change.
+std::string describeChange(const Vec3& start, const Vec3& end) {
+  // stableNorm: the squares of finite components can overflow where the norm does not.
+  const double l0 = start.stableNorm(), l = end.stableNorm(), change = (end - start).stableNorm();
+  if (!std::isfinite(l0) || !std::isfinite(l) || !std::isfinite(change)) {
+    return "undefined: the angular momentum overflows a double";
+  }
+  const std::string absolute = format("%.3e N m s", change);
+  if (const std::string why = noRelativeChange(l0, l); !why.empty()) {
+    return absolute + "; |L - L0| / |L0| undefined: " + why;
+  }
+  return absolute + format(", |L - L0| / |L0| %.3e", change / l0);
+}
+
 void printSummary(const Scene& scene, const World& world, std::int64_t steps, double stepSeconds,
                   const Totals& start, const Totals& end, const AxisReversals& reversals) {
   const WorldSettings& s = world.settings();
-  std::printf("scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
+  std::printf("scene %s: %s\n", printable(scene.name).c_str(), printable(scene.description).c_str());
   std::printf("  bodies %zu, steps %lld of %.6f s (%.3f s simulated)\n", world.bodyCount(),
               static_cast<long long>(steps), scene.dt, world.time());
   std::printf("  integrator %s, solver %s, substeps %d, iterations %d\n",
@@ -73,18 +129,14 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
               std::string(solverName(s.contactSolver)).c_str(), s.substeps, s.iterations);
   std::printf("  cost                     %.4f ms per step\n",
               steps ? 1e3 * stepSeconds / double(steps) : 0.0);
-  std::printf("  kinetic energy           %.12f J -> %.12f J (relative change %+.3e)\n",
-              start.energy, end.energy,
-              start.energy > 0 ? (end.energy - start.energy) / start.energy : 0.0);
+  std::printf("  kinetic energy           %.12f J -> %.12f J (%s)\n", start.energy, end.energy,
+              describeChange(start.energy, end.energy, "J", "the energy").c_str());
   printVector("linear momentum start", start.momentum);
   printVector("linear momentum end", end.momentum);
   printVector("angular momentum start", start.angularMomentum);
   printVector("angular momentum end", end.angularMomentum);
-  const double l0 = start.angularMomentum.norm();
-  if (l0 > 0) {
-    std::printf("  |L - L0| / |L0|          %.3e\n",
-                (end.angularMomentum - start.angularMomentum).norm() / l0);
-  }
+  std::printf("  |L - L0|                 %s\n",
+              describeChange(start.angularMomentum, end.angularMomentum).c_str());
   reversals.print(world);
   // Only a handful of bodies fit on a screen; the CSV has them all.
   constexpr std::size_t kListed = 12;
@@ -92,7 +144,7 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
   for (std::size_t i = 0; i < ids.size() && i < kListed; ++i) {
     const Body& b = world.body(ids[i]);
     std::printf("  %-14s x (%+.4f, %+.4f, %+.4f)  w (%+.4f, %+.4f, %+.4f) rad/s\n",
-                b.name().c_str(), b.position().x(), b.position().y(), b.position().z(),
+                printable(b.name()).c_str(), b.position().x(), b.position().y(), b.position().z(),
                 b.angularVelocity().x(), b.angularVelocity().y(), b.angularVelocity().z());
   }
   if (ids.size() > kListed) std::printf("  ... and %zu more bodies\n", ids.size() - kListed);
@@ -101,9 +153,14 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
 }  // namespace
 
 int runScene(const RunOptions& options) {
-  const Scene scene = applyOverrides(loadScene(resolveScene(options.scene)), options);
-  const std::unique_ptr<World> world = buildWorld(scene);
+  const std::filesystem::path sceneFile = resolveScene(options.scene);
+  const Scene scene = applyOverrides(loadScene(sceneFile), options);
   const std::int64_t steps = stepCount(scene, options);
+  std::vector<OutputFile> outputs;
+  if (options.csvFile) outputs.push_back({"--csv", *options.csvFile});
+  if (options.pngFile) outputs.push_back({"--png", *options.pngFile});
+  checkOutputFiles({sceneFile}, outputs);
+  const std::unique_ptr<World> world = buildWorld(scene);
   // Opened before the run so that a missing display costs nothing; framed on the first pose,
   // as the viewer frames a scene when it opens it.
   std::optional<viewer::Snapshot> snapshot;
@@ -114,6 +171,7 @@ int runScene(const RunOptions& options) {
   std::optional<CsvRecorder> csv;
   if (options.csvFile) csv.emplace(*options.csvFile);
 
+  const std::string label = scene.name.empty() ? sceneFile.string() : scene.name;
   const Totals start = totals(*world);
   AxisReversals reversals(*world);
   double stepSeconds = 0.0;
@@ -122,7 +180,15 @@ int runScene(const RunOptions& options) {
     ProgressBar progress(steps);
     for (std::int64_t i = 1; i <= steps; ++i) {
       const auto before = std::chrono::steady_clock::now();
-      world->step(scene.dt);
+      try {
+        world->step(scene.dt);
+      } catch (const Error& e) {
+        // The world refused step i and is as it was after step i - 1.
+        progress.finish();
+        std::fprintf(stderr, "tumble: %s: step %lld: %s\n", printable(label).c_str(),
+                     static_cast<long long>(i), printable(e.what()).c_str());
+        return 1;
+      }
       stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       reversals.update(*world);
       if (csv && (i % options.every == 0 || i == steps)) csv->record(*world, i);
@@ -131,8 +197,8 @@ int runScene(const RunOptions& options) {
     progress.finish();
     if (csv) csv->close();
   } catch (const Error& e) {
-    std::fprintf(stderr, "tumble: %s: step %llu: %s\n", scene.name.c_str(),
-                 static_cast<unsigned long long>(world->stepCount() + 1), e.what());
+    // The CSV's own messages name the file and the step whose rows did not reach it.
+    std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
     return 1;
   }
   printSummary(scene, *world, steps, stepSeconds, start, totals(*world), reversals);
@@ -140,10 +206,11 @@ int runScene(const RunOptions& options) {
     try {
       snapshot->write(*world, *options.pngFile);
     } catch (const Error& e) {
-      std::fprintf(stderr, "tumble: %s\n", e.what());
+      std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
       return 1;
     }
-    std::printf("  png                      %s (%dx%d)\n", options.pngFile->c_str(), kPngWidth, kPngHeight);
+    std::printf("  png                      %s (%dx%d)\n", printable(*options.pngFile).c_str(),
+                kPngWidth, kPngHeight);
   }
   return 0;
 }

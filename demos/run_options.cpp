@@ -1,7 +1,12 @@
 #include "run_options.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <sstream>
 #include <string>
+#include <string_view>
 
 #include "command_args.h"
 #include "tumble/error.h"
@@ -11,6 +16,40 @@ namespace {
 
 // No run is meant to be longer; beyond it a typo (a time in milliseconds) is the likely cause.
 constexpr std::int64_t kMaxSteps = 1'000'000'000;
+
+// Every option takes a value; `value` is what the usage calls it.
+struct Flag {
+  std::string_view name, value;
+};
+constexpr std::array<Flag, 10> kFlags = {{{"--steps", "N"},
+                                          {"--seconds", "T"},
+                                          {"--dt", "DT"},
+                                          {"--csv", "FILE"},
+                                          {"--every", "K"},
+                                          {"--png", "FILE"},
+                                          {"--integrator", "NAME"},
+                                          {"--solver", "NAME"},
+                                          {"--substeps", "N"},
+                                          {"--iterations", "N"}}};
+
+bool knownFlag(std::string_view arg) {
+  return std::any_of(kFlags.begin(), kFlags.end(), [&](const Flag& f) { return f.name == arg; });
+}
+
+std::string flagList() {
+  std::string list;
+  for (const Flag& f : kFlags) {
+    list += (list.empty() ? "" : ", ") + std::string(f.name) + " " + std::string(f.value);
+  }
+  return list;
+}
+
+// Six significant digits: what a person typed reads back as typed ("1e-300", "0.01").
+std::string brief(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 double positiveNumber(const std::string& flag, const std::string& text) {
   const std::optional<double> value = finiteNumber(text);
@@ -31,11 +70,20 @@ Enum named(const std::string& flag, const std::string& text,
 RunOptions parseRunOptions(const std::vector<std::string>& args) {
   RunOptions options;
   bool haveScene = false;
+  std::map<std::string, std::string> given;  // flag -> its value, to refuse a second one
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (takeScene(arg, options.scene, haveScene)) continue;
-    if (i + 1 >= args.size()) throw Error(arg + ": needs a value");
+    if (!knownFlag(arg)) throw Error(arg + ": unknown option; tumble run takes " + flagList());
+    // A flag where the value should be means the value was left out, not that it is "--seconds".
+    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
+      throw Error(arg + ": needs a value" +
+                  (i + 1 < args.size() ? " (got the option " + args[i + 1] + " instead)" : ""));
+    }
     const std::string& value = args[++i];
+    if (const auto [earlier, fresh] = given.emplace(arg, value); !fresh) {
+      throw Error(arg + ": given twice (" + earlier->second + ", then " + value + "); give it once");
+    }
     if (arg == "--steps") options.steps = wholeNumber(arg, value, 0, kMaxSteps);
     else if (arg == "--seconds") options.seconds = positiveNumber(arg, value);
     else if (arg == "--csv") options.csvFile = value;
@@ -55,8 +103,6 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
       options.substeps = static_cast<int>(wholeNumber(arg, value, 1, kMaxSubsteps));
     } else if (arg == "--iterations") {
       options.iterations = static_cast<int>(wholeNumber(arg, value, 1, 1000));
-    } else {
-      throw Error(arg + ": unknown option");
     }
   }
   if (!haveScene) throw Error("scene: missing (tumble run SCENE ...; tumble list shows them)");
@@ -77,11 +123,21 @@ std::int64_t stepCount(const Scene& scene, const RunOptions& options) {
   if (options.steps) return *options.steps;
   const double seconds = options.seconds.value_or(scene.duration);
   const double steps = std::round(seconds / scene.dt);
-  if (!(steps <= double(kMaxSteps))) {
-    throw Error("--seconds = " + std::to_string(seconds) + ": more than " +
-                std::to_string(kMaxSteps) + " steps of " + std::to_string(scene.dt) + " s");
+  if (steps <= double(kMaxSteps)) return static_cast<std::int64_t>(steps);
+  // Name what was typed; what was not comes from the scene file.
+  std::string cause;
+  if (options.seconds && options.dt) {
+    cause = "--seconds = " + brief(seconds) + ", --dt = " + brief(scene.dt) + ": together";
+  } else if (options.seconds) {
+    cause = "--seconds = " + brief(seconds) + ": at the scene's dt of " + brief(scene.dt) + " s";
+  } else if (options.dt) {
+    cause = "--dt = " + brief(scene.dt) + ": over the scene's duration of " + brief(seconds) + " s";
+  } else {
+    cause = "scene duration = " + brief(seconds) + " s, dt = " + brief(scene.dt) + " s: together";
   }
-  return static_cast<std::int64_t>(steps);
+  throw Error(cause + " that is " + (std::isfinite(steps) ? brief(steps) : "more than 1e308") +
+              " steps, more than the limit of " + std::to_string(kMaxSteps) +
+              " (--steps N sets the count itself)");
 }
 
 }  // namespace tumble::demos

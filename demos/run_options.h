@@ -24,13 +24,16 @@ struct RunOptions {
   std::optional<std::string> pngFile;  ///< --png FILE: the final frame, rendered offscreen
 };
 
-/// Parses the arguments after "run"; throws tumble::Error naming the option and value.
+/// Parses the arguments after "run"; throws tumble::Error naming the option and value. An
+/// unknown option, an option given twice, and an option followed by another option instead of
+/// its value are refused too.
 RunOptions parseRunOptions(const std::vector<std::string>& args);
 
 /// The scene with the command line's overrides applied (dt, integrator, solver, ...).
 Scene applyOverrides(Scene scene, const RunOptions& options);
 
-/// How many steps the run takes: --steps, or --seconds (or the scene's duration) over dt.
+/// How many steps the run takes: --steps, or --seconds (or the scene's duration) over dt. More
+/// than a billion throws tumble::Error naming the options given, or the scene's values if none.
 std::int64_t stepCount(const Scene& scene, const RunOptions& options);
 
 }  // namespace tumble::demos

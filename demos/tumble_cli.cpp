@@ -4,8 +4,11 @@
 //                    [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]
 //   tumble list
 //
-// Exit status: 0 done, 1 the run failed part-way (a non-finite state, a CSV write error),
-// 2 bad arguments or a bad scene file.
+// Exit status: 0 done, 1 the run failed part-way (a step the world refused, a CSV write error),
+// 2 bad arguments, a bad scene file or an output file that cannot be written.
+//
+// Whatever came from a file or the command line is printed through printable(), so a name
+// holding an escape sequence shows as text instead of acting on the terminal.
 
 #include <cstdio>
 #include <exception>
@@ -15,9 +18,12 @@
 #include "run_command.h"
 #include "run_options.h"
 #include "scene_catalog.h"
+#include "terminal_text.h"
 #include "tumble/scene.h"
 
 namespace {
+
+using tumble::demos::printable;
 
 constexpr const char* kUsage =
     "usage: tumble run SCENE [--steps N | --seconds T] [--csv FILE] [--every K] [--dt DT]\n"
@@ -33,9 +39,10 @@ int listScenes() {
   for (const auto& file : tumble::demos::builtinSceneFiles()) {
     try {
       const tumble::Scene scene = tumble::loadScene(file);
-      std::printf("%-14s %s\n", file.stem().c_str(), scene.description.c_str());
+      std::printf("%-14s %s\n", printable(file.stem().string()).c_str(),
+                  printable(scene.description).c_str());
     } catch (const tumble::Error& e) {
-      std::fprintf(stderr, "tumble: %s\n", e.what());
+      std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
       status = 1;
     }
   }
@@ -57,7 +64,7 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "list") {
       if (args.size() > 1) {
-        std::fprintf(stderr, "tumble: list: takes no arguments, got %s\n", args[1].c_str());
+        std::fprintf(stderr, "tumble: list: takes no arguments, got %s\n", printable(args[1]).c_str());
         return 2;
       }
       return listScenes();
@@ -66,13 +73,13 @@ int main(int argc, char** argv) {
       const std::vector<std::string> rest(args.begin() + 1, args.end());
       return tumble::demos::runScene(tumble::demos::parseRunOptions(rest));
     }
-    std::fprintf(stderr, "tumble: %s: unknown command\n%s", args[0].c_str(), kUsage);
+    std::fprintf(stderr, "tumble: %s: unknown command\n%s", printable(args[0]).c_str(), kUsage);
     return 2;
   } catch (const tumble::Error& e) {
-    std::fprintf(stderr, "tumble: %s\n", e.what());
+    std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tumble: %s\n", e.what());
+    std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
     return 1;
   }
 }

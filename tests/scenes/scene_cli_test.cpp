@@ -1,12 +1,16 @@
 // The `tumble` executable end to end: its CSV reads back to exactly the state of a world stepped
-// here from the same scene, and bad input ends with status 2 and a message, never a crash.
+// here from the same scene, and bad input ends with status 2 and a message, never a crash. Hostile
+// input (outputs aimed at inputs, writes that fail, names holding escape sequences) ends with a
+// message naming what happened, and no file the run reads is changed.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "builtin_scenes.h"
@@ -32,10 +36,11 @@ std::filesystem::path tempFile(const std::string& name) {
          ("tumble_cli_" + std::to_string(getpid()) + "_" + name);
 }
 
-// Runs the CLI with stdout and stderr sent to files (so stderr is not a terminal).
-Result runCli(const std::string& arguments) {
+// Runs the CLI with stdout and stderr sent to files (so stderr is not a terminal); `prefix` goes
+// in front of the command, for environment variables or a shell's `exec`.
+Result runCli(const std::string& arguments, const std::string& prefix = "") {
   const std::filesystem::path out = tempFile("stdout.txt"), err = tempFile("stderr.txt");
-  const std::string command = std::string("'") + TUMBLE_CLI + "' " + arguments + " >'" +
+  const std::string command = prefix + " '" + TUMBLE_CLI + "' " + arguments + " >'" +
                               out.string() + "' 2>'" + err.string() + "'";
   const int raw = std::system(command.c_str());
   Result result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(out), readFile(err)};
@@ -173,9 +178,21 @@ TEST(SceneCli, BadArgumentsExitWithStatus2) {
       {"run tower --substeps 0", "--substeps = 0"},
       {"run tower --iterations 99999999999999999999", "--iterations"},
       {"run tower --frobnicate 1", "--frobnicate: unknown option"},
+      {"run tower --fast", "--fast: unknown option; tumble run takes --steps N, --seconds T"},
+      {"run tower --fast --steps 3", "--fast: unknown option"},
+      {"run tower --csv --steps 3", "--csv: needs a value (got the option --steps instead)"},
+      {"run tower --steps 3 --steps 4", "--steps: given twice (3, then 4); give it once"},
+      {"run tower --csv /nonexistent/a.csv --csv /nonexistent/b.csv",
+       "--csv: given twice (/nonexistent/a.csv, then /nonexistent/b.csv)"},
+      {"run tower --dt 1e-300", "--dt = 1e-300: over the scene's duration of 10 s that is 1e+301 "
+                                "steps, more than the limit of 1000000000"},
+      {"run tower --seconds 1e12", "--seconds = 1e+12: at the scene's dt of 0.0166667 s"},
+      {"run tower --seconds 1e300 --dt 1e-300", "--seconds = 1e+300, --dt = 1e-300: together "
+                                                "that is more than 1e308 steps"},
       {"run tower --steps", "--steps: needs a value"},
       {"run tower bounce", "give only one scene"},
-      {"run tower --csv /nonexistent/dir/out.csv", "cannot be opened"},
+      {"run tower --csv /nonexistent/dir/out.csv",
+       "--csv = /nonexistent/dir/out.csv: the folder /nonexistent/dir does not exist"},
       {"run '" + bad.string() + "'", bad.string() + ": bodies[0].shape.box.size[1]"},
       {"run /nonexistent.json", "no such file"},
       {"frobnicate", "unknown command"},
@@ -189,6 +206,248 @@ TEST(SceneCli, BadArgumentsExitWithStatus2) {
     EXPECT_EQ(result.out, "") << arguments;
   }
   std::filesystem::remove(bad);
+}
+
+TEST(SceneCli, StepLimitNamesOnlyTheOptionsGiven) {
+  const Result result = runCli("run tower --dt 1e-300");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.err.find("--seconds"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("--dt = 1e-300"), std::string::npos) << result.err;
+
+  // Neither given: the scene file is what asks for too many steps, and the message says so.
+  const std::filesystem::path scene = tempFile("long.json");
+  std::ofstream(scene) << R"({"format": "tumble-scene/1", "world": {"dt": 0.001, "duration": 1e9},
+      "bodies": [{"shape": {"sphere": {"radius": 1}}}]})";
+  const Result fromFile = runCli("run '" + scene.string() + "'");
+  EXPECT_EQ(fromFile.status, 2);
+  EXPECT_NE(fromFile.err.find("scene duration = 1e+09 s, dt = 0.001 s: together that is 1e+12 steps"),
+            std::string::npos)
+      << fromFile.err;
+  EXPECT_EQ(fromFile.err.find("--seconds"), std::string::npos) << fromFile.err;
+  EXPECT_EQ(fromFile.err.find("--dt ="), std::string::npos) << fromFile.err;
+  std::filesystem::remove(scene);
+}
+
+// A folder of its own for each test, with a copy of the bounce scene in it.
+class SceneCliFiles : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = tempFile(std::string(test->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    scene_ = dir_ / "bounce.json";
+    std::filesystem::copy_file(testing::builtinSceneFile("bounce"), scene_);
+    sceneText_ = readFile(scene_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string quoted(const std::filesystem::path& path) const { return "'" + path.string() + "'"; }
+
+  std::filesystem::path dir_, scene_;
+  std::string sceneText_;
+};
+
+TEST_F(SceneCliFiles, RefusesAnOutputThatIsTheSceneFile) {
+  std::filesystem::create_symlink(scene_, dir_ / "link.json");
+  std::filesystem::create_hard_link(scene_, dir_ / "hard.json");
+  std::filesystem::create_directories(dir_ / "sub");
+  const std::vector<std::string> aliases = {
+      scene_.string(), (dir_ / "." / "bounce.json").string(),
+      (dir_ / "sub" / ".." / "bounce.json").string(), (dir_ / "link.json").string(),
+      (dir_ / "hard.json").string()};
+  for (const std::string& alias : aliases) {
+    for (const char* flag : {"--csv", "--png"}) {
+      const Result result = runCli("run " + quoted(scene_) + " --steps 2 " + flag + " '" + alias + "'");
+      EXPECT_EQ(result.status, 2) << flag << " " << alias << "\n" << result.err;
+      EXPECT_NE(result.err.find(std::string(flag) + " = " + alias + ": is the scene file"),
+                std::string::npos)
+          << result.err;
+      EXPECT_EQ(result.out, "");
+      ASSERT_EQ(readFile(scene_), sceneText_) << flag << " " << alias << " overwrote the scene";
+    }
+  }
+  // Relative to the working directory, and given as a built-in scene's name.
+  const Result relative = runCli("run bounce.json --csv ./bounce.json", "cd " + quoted(dir_) + " &&");
+  EXPECT_EQ(relative.status, 2) << relative.err;
+  EXPECT_NE(relative.err.find("--csv = ./bounce.json: is the scene file"), std::string::npos)
+      << relative.err;
+  const Result builtin = runCli("run bounce --csv " + quoted(dir_ / "link.json"),
+                                "TUMBLE_SCENES_DIR=" + quoted(dir_));
+  EXPECT_EQ(builtin.status, 2) << builtin.err;
+  EXPECT_NE(builtin.err.find("is the scene file"), std::string::npos) << builtin.err;
+  EXPECT_EQ(readFile(scene_), sceneText_);
+}
+
+TEST_F(SceneCliFiles, RefusesTwoOutputsAtOnePath) {
+  const std::filesystem::path out = dir_ / "out.dat";
+  for (const std::string& png : {out.string(), (dir_ / "." / "out.dat").string()}) {
+    const Result result =
+        runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(out) + " --png '" + png + "'");
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find("--png = " + png + ": the same file as --csv = " + out.string()),
+              std::string::npos)
+        << result.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the checks pass";
+  }
+}
+
+TEST_F(SceneCliFiles, ChecksEveryOutputBeforeTheRun) {
+  const std::filesystem::path csv = dir_ / "trace.csv";
+  const std::filesystem::path plain = dir_ / "plain.txt";
+  std::ofstream(plain) << "keep me";
+  std::filesystem::create_symlink(dir_ / "missing" / "x.csv", dir_ / "dangling.csv");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--png " + quoted(dir_ / "no" / "x.png"), "the folder " + (dir_ / "no").string() + " does not exist"},
+      {"--png " + quoted(dir_), "is a folder"},
+      {"--png " + quoted(plain / "x.png"), plain.string() + " is not a folder"},
+      {"--png /dev/null", "--png = /dev/null: not a regular file"},
+      {"--png ''", "--png = : an empty path"},
+      {"--png " + quoted(dir_ / "dangling.csv"), "a symbolic link to a file that does not exist"},
+  };
+  for (const auto& [png, fragment] : cases) {
+    // The CSV is fine and would be written first: it must not even be created.
+    const Result result = runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(csv) + " " + png);
+    EXPECT_EQ(result.status, 2) << png << "\n" << result.err;
+    EXPECT_NE(result.err.find(fragment), std::string::npos)
+        << png << ": stderr \"" << result.err << "\" lacks \"" << fragment << "\"";
+    EXPECT_EQ(result.out, "") << png;
+    EXPECT_FALSE(std::filesystem::exists(csv)) << png;
+  }
+  const Result folder = runCli("run " + quoted(scene_) + " --csv " + quoted(dir_));
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_NE(folder.err.find("--csv = " + dir_.string() + ": is a folder"), std::string::npos)
+      << folder.err;
+  EXPECT_EQ(readFile(plain), "keep me");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "missing"));
+}
+
+// /dev/full opens and then fails every write; like any device it is refused before the run.
+TEST_F(SceneCliFiles, RefusesADeviceAsTheCsvFile) {
+  ASSERT_TRUE(std::filesystem::is_character_file("/dev/full"));
+  const Result result = runCli("run " + quoted(scene_) + " --steps 5 --csv /dev/full");
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("--csv = /dev/full: not a regular file"), std::string::npos) << result.err;
+  EXPECT_EQ(result.out, "");
+}
+
+// A file size limit makes the kernel refuse writes part-way (with SIGXFSZ ignored, as EFBIG):
+// the run stops at the step whose rows did not fit and says so.
+TEST_F(SceneCliFiles, StopsAtTheStepWhoseRowsCouldNotBeWritten) {
+  const std::filesystem::path csv = dir_ / "trace.csv";
+  constexpr int kSteps = 5000;
+  const Result result = runCli("run tower --steps " + std::to_string(kSteps) + " --csv " + quoted(csv),
+                               "trap '' XFSZ; ulimit -f 40; exec");
+  ASSERT_EQ(result.status, 1) << result.err;
+  EXPECT_EQ(result.out, "") << "the run stopped, so there is no summary";
+  const std::string lead = "tumble: --csv = " + csv.string() + ": writing the rows of step ";
+  ASSERT_EQ(result.err.rfind(lead, 0), 0u) << result.err;
+  const int failed = std::stoi(result.err.substr(lead.size()));
+  EXPECT_GT(failed, 0);
+  EXPECT_LT(failed, kSteps);
+  EXPECT_NE(result.err.find(" failed: File too large\n"), std::string::npos) << result.err;
+
+  // Every step before it is in the file whole; of the failed one at most a part; nothing after.
+  const std::string text = readFile(csv);
+  const std::vector<std::string> lines = splitLines(text.substr(0, text.rfind('\n') + 1));
+  const std::size_t bodies = buildWorld(testing::loadBuiltinScene("tower"))->bodyCount();
+  std::map<int, std::size_t> rowsPerStep;
+  for (std::size_t i = 1; i < lines.size(); ++i) ++rowsPerStep[std::stoi(splitFields(lines[i])[0])];
+  for (int step = 0; step < failed; ++step) EXPECT_EQ(rowsPerStep[step], bodies) << "step " << step;
+  EXPECT_LT(rowsPerStep[failed], bodies);
+  EXPECT_EQ(rowsPerStep.rbegin()->first <= failed, true);
+}
+
+TEST(SceneCli, SummaryHasNoNanAndSaysWhenARelativeChangeIsUndefined) {
+  // The ball starts at rest: its energy starts at 0 and ends above it.
+  const Result result = runCli("run bounce --steps 30");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("0.000000000000 J -> "), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("relative change undefined: it starts at 0"), std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("(change +"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("|L - L0| / |L0| undefined: it starts at 0"), std::string::npos)
+      << result.out;
+  EXPECT_EQ(result.out.find("nan"), std::string::npos) << result.out;
+
+  // Where the start is not 0 both changes are given.
+  const Result spinning = runCli("run dzhanibekov --steps 30");
+  ASSERT_EQ(spinning.status, 0) << spinning.err;
+  EXPECT_NE(spinning.out.find("relative change "), std::string::npos) << spinning.out;
+  EXPECT_EQ(spinning.out.find("undefined"), std::string::npos) << spinning.out;
+}
+
+TEST_F(SceneCliFiles, SummaryOfAnEnergyBeyondADoubleHasNoNan) {
+  // Finite velocities whose energy 1/2 m v^2 overflows a double.
+  std::ofstream(scene_) << R"({"format": "tumble-scene/1", "name": "huge",
+      "world": {"gravity": [0, 0, 0]},
+      "bodies": [{"name": "a", "shape": {"sphere": {"radius": 1}}, "mass": 1e300,
+                  "linear_velocity": [0, 0, 0], "angular_velocity": [1e200, 0, 0]}]})";
+  const Result result = runCli("run " + quoted(scene_) + " --steps 0");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out.find("nan"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("overflows a double"), std::string::npos) << result.out;
+}
+
+TEST_F(SceneCliFiles, PrintsNamesAndPathsWithTheirControlCharactersSpelledOut) {
+  const auto holdsRawControl = [](const std::string& text) {
+    return std::any_of(text.begin(), text.end(), [](char c) {
+      return (static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f;
+    });
+  };
+  // A scene file whose path holds an escape sequence, and a bad value to report.
+  const std::filesystem::path evil = dir_ / "evil\x1b]0;owned\x07.json";
+  std::ofstream(evil) << R"({"format": "tumble-scene/1", "bodies": [{"shape": {"sphere": {"radius": -1}}}]})";
+  const Result result = runCli("run " + quoted(evil));
+  EXPECT_EQ(result.status, 2);
+  EXPECT_FALSE(holdsRawControl(result.err)) << result.err;
+  EXPECT_NE(result.err.find("evil\\x1b]0;owned\\x07.json"), std::string::npos) << result.err;
+
+  // Names from inside a file: printed spelled out, or refused by the reader with a message that
+  // is spelled out too.
+  std::ofstream(scene_) << "{\"format\": \"tumble-scene/1\", \"name\": \"s\\u001b[2J\", "
+                           "\"description\": \"d\\u001b[31m\", \"world\": {\"gravity\": [0, 0, 0]}, "
+                           "\"bodies\": [{\"name\": \"b\\u001b]0;x\\u0007\", "
+                           "\"shape\": {\"sphere\": {\"radius\": 1}}}]}";
+  const Result named = runCli("run " + quoted(scene_) + " --steps 1");
+  EXPECT_FALSE(holdsRawControl(named.out)) << named.out;
+  EXPECT_FALSE(holdsRawControl(named.err)) << named.err;
+  if (named.status == 0) {
+    EXPECT_NE(named.out.find("scene s\\x1b[2J: d\\x1b[31m"), std::string::npos) << named.out;
+    EXPECT_NE(named.out.find("b\\x1b]0;x\\x07"), std::string::npos) << named.out;
+  } else {
+    EXPECT_EQ(named.status, 2) << named.err;
+  }
+
+  const Result command = runCli("'frob\x1b[2J'");
+  EXPECT_EQ(command.status, 2);
+  EXPECT_NE(command.err.find("frob\\x1b[2J: unknown command"), std::string::npos) << command.err;
+}
+
+TEST_F(SceneCliFiles, ReportsTheEnginesErrorWithTheStepItRefused) {
+  // Coasting out at 1 km/s, 100 m short of the 1e7 m coordinate limit.
+  std::ofstream(scene_) << R"({"format": "tumble-scene/1", "name": "comet",
+      "world": {"gravity": [0, 0, 0], "dt": 0.01},
+      "bodies": [{"name": "comet", "shape": {"sphere": {"radius": 1}}, "mass": 1,
+                  "position": [9999900, 0, 0], "linear_velocity": [1000, 0, 0]}]})";
+  // What the engine itself says, and at which step, for the same scene.
+  const std::unique_ptr<World> world = buildWorld(loadScene(scene_));
+  std::string engineMessage;
+  std::uint64_t refused = 0;
+  while (engineMessage.empty() && world->stepCount() < 1000) {
+    try {
+      world->step(0.01);
+    } catch (const Error& e) {
+      engineMessage = e.what();
+      refused = world->stepCount() + 1;
+    }
+  }
+  ASSERT_FALSE(engineMessage.empty()) << "the engine let the body past 1e7 m";
+
+  const Result result = runCli("run " + quoted(scene_) + " --steps 1000");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_EQ(result.err, "tumble: comet: step " + std::to_string(refused) + ": " + engineMessage + "\n");
+  EXPECT_EQ(result.out, "");
 }
 
 }  // namespace
