@@ -20,6 +20,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/forces_test.cpp
   dynamics/rotation_update_test.cpp
   dynamics/dzhanibekov_test.cpp
+  dynamics/free_flight_test.cpp
   dynamics/linear_motion_test.cpp
   dynamics/world_collision_test.cpp
   dynamics/friction_test.cpp

@@ -1,5 +1,6 @@
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <stdexcept>
 
 #include "tumble/integrators.h"
 
@@ -51,6 +52,83 @@ void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalIner
     strangStep(orientation, bodyMomentum, principalInertia, outer * h, axes);
   } else {
     strangStep(orientation, bodyMomentum, principalInertia, h, axes);
+  }
+  orientation.normalize();
+  omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);
+}
+
+namespace {
+
+// Kahan and Li's symmetric 15-stage composition of order 8 ("s15odr8"): the first seven weights;
+// the eighth, in the middle, is whatever makes the weights sum to one, and the last seven mirror
+// the first.
+constexpr std::array<double, 7> kOrder8Weights = {
+    0.74167036435061295344822780,  -0.40910082580003159399730010, 0.19075471029623837995387626,
+    -0.57386247111608226665638773, 0.29906418130365592384446354,  0.33462491824529818378495798,
+    0.31529309239676659663205666,
+};
+
+// The exact flow of c L_i^2 / 2 for `axisRate` c: the body turns about its axis i at c L_i.
+// Quaternion and momentum are updated in place, from one sine and cosine of the half angle.
+void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
+  const double half = 0.5 * t * axisRate * bodyMomentum[axis];
+  const double hs = std::sin(half);
+  const double hc = std::cos(half);
+  const double c = 1.0 - 2.0 * hs * hs;
+  const double s = 2.0 * hs * hc;
+  const int j = (axis + 1) % 3;
+  const int k = (axis + 2) % 3;
+  const double lj = bodyMomentum[j];
+  const double lk = bodyMomentum[k];
+  bodyMomentum[j] = c * lj + s * lk;
+  bodyMomentum[k] = -s * lj + c * lk;
+  // orientation * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
+  double* q = orientation.coeffs().data();  // x, y, z, w
+  const double w = q[3], qa = q[axis], qj = q[j], qk = q[k];
+  q[3] = hc * w - hs * qa;
+  q[axis] = hc * qa + hs * w;
+  q[j] = hc * qj + hs * qk;
+  q[k] = hc * qk - hs * qj;
+}
+
+}  // namespace
+
+void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h) {
+  // H = |L|^2 / 2 I_m + sum over the other two axes of (1/I_i - 1/I_m) L_i^2 / 2, with I_m the
+  // median moment. |L|^2 is invariant under every part, so its flow (a turn about L by
+  // |L| h / I_m) commutes with the rest and is applied once, exactly; only the small remainder,
+  // two axis terms, goes through the composition.
+  std::array<int, 3> byMoment = {0, 1, 2};
+  std::stable_sort(byMoment.begin(), byMoment.end(),
+                   [&](int a, int b) { return principalInertia[a] < principalInertia[b]; });
+  const int smallest = byMoment[0], median = byMoment[1], largest = byMoment[2];
+  const double reference = principalInertia[median];
+  // 1/I_i - 1/I_m, written so that nearly equal moments do not cancel.
+  const double outerRate = (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
+  const double innerRate = (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
+
+  Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
+  double middleWeight = 1.0;
+  for (double weight : kOrder8Weights) middleWeight -= 2.0 * weight;
+  // Each Strang stage is outer(w/2) inner(w) outer(w/2); the outer half-turns of neighbouring
+  // stages are merged into one, so the 15 stages cost 31 turns.
+  double pending = 0.0;
+  auto stage = [&](double weight) {
+    const double t = weight * h;
+    turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending + 0.5 * t);
+    turnAboutBodyAxis(orientation, bodyMomentum, innerRate, largest, t);
+    pending = 0.5 * t;
+  };
+  for (double weight : kOrder8Weights) stage(weight);
+  stage(middleWeight);
+  for (auto it = kOrder8Weights.rbegin(); it != kOrder8Weights.rend(); ++it) stage(*it);
+  turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending);
+
+  const double momentum = bodyMomentum.norm();
+  if (momentum > 0.0) {
+    const double half = 0.5 * h * momentum / reference;
+    const Vec3 axis = (std::sin(half) / momentum) * bodyMomentum;
+    orientation = orientation * Quat(std::cos(half), axis.x(), axis.y(), axis.z());
   }
   orientation.normalize();
   omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);

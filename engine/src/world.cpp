@@ -382,7 +382,12 @@ void World::solveStep(double dt) {
   const bool soft = settings_.contactSolver == ContactSolver::SoftStep;
   const bool anyContacts = solvedPoints_ > 0;
   if (anyContacts && soft) solver.resolveImpacts();
-  for (int i = 0; i < settings_.substeps; ++i) {
+  // The solver never reads a body that no contact point touches, so such a body can move once
+  // over the whole step, before the substeps move the rest.
+  const int substeps = markFreeBodies() ? settings_.substeps : 0;
+  integrateFreeBodies(dt);
+  profile.integrate += millisecondsSince(mark);
+  for (int i = 0; i < substeps; ++i) {
     integrateVelocities(h);
     profile.integrate += millisecondsSince(mark);
     if (anyContacts) {
@@ -407,9 +412,10 @@ void World::solveStep(double dt) {
 }
 
 void World::integrateVelocities(double h) {
-  for (Slot& slot : slots_) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& slot = slots_[i];
     Body& b = slot.body;
-    if (!slot.alive || !b.isDynamic() || b.asleep_) continue;
+    if (!slot.alive || !b.isDynamic() || b.asleep_ || freeBody_[i]) continue;
     b.linearVelocity_ += h * (b.inverseMass_ * b.force_ + b.gravityScale_ * settings_.gravity);
     b.angularVelocity_ += h * (b.inverseInertiaWorld_ * b.torque_);
     if (settings_.angularIntegrator == AngularIntegrator::ImplicitGyroscopic && !b.isotropic_) {
@@ -423,9 +429,10 @@ void World::integratePositions(double h) {
   const AngularIntegrator integrator = settings_.angularIntegrator;
   const bool splits =
       integrator == AngularIntegrator::Symplectic2 || integrator == AngularIntegrator::Symplectic4;
-  for (Slot& slot : slots_) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& slot = slots_[i];
     Body& b = slot.body;
-    if (!slot.alive || b.type_ == BodyType::Static || b.asleep_) continue;
+    if (!slot.alive || b.type_ == BodyType::Static || b.asleep_ || freeBody_[i]) continue;
     b.position_ += h * b.linearVelocity_;
     if (splits && b.isDynamic() && !b.isotropic_) {
       const int order = integrator == AngularIntegrator::Symplectic4 ? 4 : 2;
@@ -437,6 +444,61 @@ void World::integratePositions(double h) {
           integrateOrientation(b.orientation_, b.angularVelocity_, h, settings_.rotationUpdate);
     }
     if (!b.isotropic_) b.refreshWorldInertia();
+  }
+}
+
+// A body that no contact point touches at the start of the step (the speculative margin has
+// already reached as far as it can travel) feels only gravity and its applied force and torque.
+// Under the splitting integrators it skips the substeps: the Tutorial and ImplicitGyroscopic
+// settings keep the chapter's substepped scheme for every body.
+bool World::markFreeBodies() {
+  const AngularIntegrator integrator = settings_.angularIntegrator;
+  const bool splits =
+      integrator == AngularIntegrator::Symplectic2 || integrator == AngularIntegrator::Symplectic4;
+  freeBody_.assign(slots_.size(), 0);
+  if (splits) {
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      const Body& b = slots_[i].body;
+      freeBody_[i] = slots_[i].alive && b.isDynamic() && !b.asleep_;
+    }
+    for (const collision::Manifold& m : collision_.manifolds()) {
+      if (m.pointCount == 0) continue;
+      freeBody_[static_cast<std::size_t>(m.ownerA >> 32)] = 0;
+      freeBody_[static_cast<std::size_t>(m.ownerB >> 32)] = 0;
+    }
+  }
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Body& b = slots_[i].body;
+    if (slots_[i].alive && b.type_ != BodyType::Static && !b.asleep_ && !freeBody_[i]) return true;
+  }
+  return false;
+}
+
+// The linear motion is the substeps' own, in closed form: n substeps of v += h a, x += h v give
+// x += dt v + a dt^2 (n + 1) / 2n. The exact dt^2 / 2 would be better alone, but a body moves
+// in and out of contact, and each switch between the two would shift its energy by h v a: an
+// elastic ball would gain about 0.7% of its height a bounce. The rotation is one step of the
+// free-flight method, with any torque as a half kick on either side (world L gains dt tau).
+void World::integrateFreeBodies(double dt) {
+  const double n = settings_.substeps;
+  const double drift = 0.5 * dt * dt * (n + 1.0) / n;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (!freeBody_[i]) continue;
+    Body& b = slots_[i].body;
+    const Vec3 acceleration = b.inverseMass_ * b.force_ + b.gravityScale_ * settings_.gravity;
+    b.position_ += dt * b.linearVelocity_ + drift * acceleration;
+    b.linearVelocity_ += dt * acceleration;
+    const bool torqued = !b.torque_.isZero(0.0);
+    const Vec3 halfKick = 0.5 * dt * b.torque_;
+    if (torqued) b.angularVelocity_ += b.inverseInertiaWorld_ * halfKick;
+    if (b.isotropic_) {
+      b.orientation_ =
+          integrateOrientation(b.orientation_, b.angularVelocity_, dt, settings_.rotationUpdate);
+    } else {
+      integrateFreeRotation(b.orientation_, b.angularVelocity_, b.principalInertia_, dt);
+      b.refreshWorldInertia();
+    }
+    if (torqued) b.angularVelocity_ += b.inverseInertiaWorld_ * halfKick;
   }
 }
 

@@ -75,10 +75,14 @@ TEST(ClosedBox, APileOfMixedShapesSettlesWithoutGainingEnergyAndEndsAtRest) {
   const double potentialAtStart = potential();
   double previous = world.kineticEnergy();
   double settledAt = -1.0, largestGain = 0.0;
+  int quietSteps = 0;
   for (int step = 1; step <= 12 * 60; ++step) {
     world.step(kDt);
     const double energy = world.kineticEnergy();
-    if (settledAt < 0.0 && energy < 1e-3) {
+    // Quiet for half a second: a body balanced on an edge may still tip over just after the
+    // first quiet step, which turns height into motion and is settling, not a gain.
+    quietSteps = energy < 1e-3 ? quietSteps + 1 : 0;
+    if (settledAt < 0.0 && quietSteps >= 30) {
       settledAt = step * kDt;
     } else if (settledAt >= 0.0) {
       largestGain = std::max(largestGain, energy - previous);

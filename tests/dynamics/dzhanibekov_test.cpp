@@ -1,5 +1,5 @@
 // The intermediate-axis (Dzhanibekov) box: full sides 1 x 2 x 3 m, 1 kg, no gravity, spun at
-// (0.01, 5, 0.01) rad/s. Each integrator is run for 60 s at dt = 1/60 and compared with a
+// (0.01, 5, 0.01) rad/s. Each method is run for 60 s at dt = 1/60 and compared with a
 // reference integrated by RK4 at dt = 1e-4 (its own error is below 1e-12 here: the step is 167x
 // smaller and RK4's error falls as the fourth power).
 
@@ -21,6 +21,8 @@ constexpr int kStepsTo20s = 1200;
 const Vec3 kHalfExtents(0.5, 1.0, 1.5);
 const Vec3 kSpin(0.01, 5.0, 0.01);
 
+const Vec3 kInertia = solidCuboidMass(1.0, kHalfExtents).principalInertia;
+
 struct Trajectory {
   std::vector<Quat> orientations;  // one per step, starting at t = 0
   double maxEnergyDrift = 0.0;     // relative
@@ -28,41 +30,73 @@ struct Trajectory {
   bool energyEverRose = false;
 };
 
-Trajectory simulate(AngularIntegrator integrator) {
-  WorldSettings settings;
-  settings.substeps = 1;  // the integrator alone at dt = 1/60, as the figures in docs/theory.md
+// Runs `step` (which advances orientation and world angular velocity by kDt) for 60 s from the
+// box at rest in the world's axes, spun at kSpin.
+template <typename Step>
+Trajectory run(Step step) {
+  Quat q = Quat::Identity();
+  Vec3 omega = kSpin;
+  auto energy = [&] {
+    const Vec3 bodyOmega = q.conjugate() * omega;
+    return 0.5 * bodyOmega.dot(kInertia.cwiseProduct(bodyOmega));
+  };
+  auto momentum = [&] { return Vec3(q * kInertia.cwiseProduct(q.conjugate() * omega)); };
+  const double e0 = energy();
+  const Vec3 l0 = momentum();
+  Trajectory run;
+  run.orientations.push_back(q);
+  double previous = e0;
+  for (int i = 0; i < kSteps; ++i) {
+    step(q, omega);
+    const double e = energy();
+    run.maxEnergyDrift = std::max(run.maxEnergyDrift, std::abs(e - e0) / e0);
+    run.maxMomentumDrift = std::max(run.maxMomentumDrift, (momentum() - l0).norm() / l0.norm());
+    // A few ulps of allowance: "never rises" is about the method, not about round-off.
+    if (e > previous * (1.0 + 1e-14)) run.energyEverRose = true;
+    previous = e;
+    run.orientations.push_back(q);
+  }
+  return run;
+}
+
+// The box in a world with these settings (gravity off): it touches nothing.
+Trajectory simulate(WorldSettings settings) {
   settings.gravity.setZero();
-  settings.angularIntegrator = integrator;
   World world(settings);
   BodyDef def;
   def.shape = collision::Box{kHalfExtents};
   def.mass = 1.0;
   def.angularVelocity = kSpin;
   const BodyId id = world.createBody(def);
-  const double e0 = world.kineticEnergy();
-  const Vec3 l0 = world.angularMomentum();
-  Trajectory run;
-  run.orientations.push_back(world.body(id).orientation());
-  double previous = e0;
-  for (int i = 0; i < kSteps; ++i) {
+  return run([&](Quat& q, Vec3& omega) {
     world.step(kDt);
-    const double e = world.kineticEnergy();
-    run.maxEnergyDrift = std::max(run.maxEnergyDrift, std::abs(e - e0) / e0);
-    run.maxMomentumDrift = std::max(run.maxMomentumDrift, (world.angularMomentum() - l0).norm() / l0.norm());
-    // A few ulps of allowance: "never rises" is about the method, not about round-off.
-    if (e > previous * (1.0 + 1e-14)) run.energyEverRose = true;
-    previous = e;
-    run.orientations.push_back(world.body(id).orientation());
-  }
-  return run;
+    q = world.body(id).orientation();
+    omega = world.body(id).angularVelocity();
+  });
+}
+
+Trajectory simulate(AngularIntegrator integrator) {
+  WorldSettings settings;
+  settings.substeps = 1;  // the integrator alone at dt = 1/60, as the figures in docs/theory.md
+  settings.angularIntegrator = integrator;
+  return simulate(settings);
+}
+
+// The splitting step itself at dt = 1/60: in a world a body that touches nothing takes the
+// free-flight method instead, so the substep method is driven directly.
+Trajectory simulateSplitting(int order, const SplittingAxes& axes) {
+  return run([&](Quat& q, Vec3& omega) { splitFreeRotation(q, omega, kInertia, kDt, order, axes); });
+}
+
+Trajectory simulateSplitting(int order) {
+  return simulateSplitting(order, defaultSplittingAxes(kInertia, order));
 }
 
 const std::vector<testing::RotationState>& reference() {
   static const std::vector<testing::RotationState> trajectory = [] {
     testing::RotationState start;
     start.bodyOmega = kSpin;  // the body starts aligned with the world
-    return testing::referenceTrajectory(start, solidCuboidMass(1.0, kHalfExtents).principalInertia,
-                                        kSteps * kDt, kDt, 1e-4);
+    return testing::referenceTrajectory(start, kInertia, kSteps * kDt, kDt, 1e-4);
   }();
   return trajectory;
 }
@@ -94,8 +128,29 @@ TEST(Dzhanibekov, ReferenceFlipsSeveralTimes) {
   EXPECT_GE(referenceFlips().size(), 6u);
 }
 
+TEST(Dzhanibekov, FreeFlightAtTheDefaults) {
+  // Eight substeps by default, but a body that touches nothing moves once per step.
+  const Trajectory run = simulate(WorldSettings{});
+  EXPECT_LT(run.maxMomentumDrift, 1e-10);
+  EXPECT_LT(run.maxEnergyDrift, 1e-10);
+  EXPECT_EQ(flips(run.orientations).size(), referenceFlips().size());
+  EXPECT_LT(periodError(run), 1e-4);
+  EXPECT_LT(degreesFromReferenceAt20s(run), 1e-4);
+}
+
+TEST(Dzhanibekov, FreeFlightIsTheSameUnderBothSplittingSettings) {
+  WorldSettings fourth;
+  fourth.angularIntegrator = AngularIntegrator::Symplectic4;
+  fourth.substeps = 3;
+  const Trajectory a = simulate(WorldSettings{});
+  const Trajectory b = simulate(fourth);
+  for (std::size_t i = 0; i < a.orientations.size(); ++i) {
+    ASSERT_EQ(a.orientations[i].coeffs(), b.orientations[i].coeffs()) << "step " << i;
+  }
+}
+
 TEST(Dzhanibekov, SecondOrderSplitting) {
-  const Trajectory run = simulate(AngularIntegrator::Symplectic2);
+  const Trajectory run = simulateSplitting(2);
   EXPECT_LT(run.maxMomentumDrift, 1e-10);
   EXPECT_LT(run.maxEnergyDrift, 1e-4);
   EXPECT_EQ(flips(run.orientations).size(), referenceFlips().size());
@@ -104,7 +159,7 @@ TEST(Dzhanibekov, SecondOrderSplitting) {
 }
 
 TEST(Dzhanibekov, FourthOrderSplitting) {
-  const Trajectory run = simulate(AngularIntegrator::Symplectic4);
+  const Trajectory run = simulateSplitting(4);
   EXPECT_LT(run.maxMomentumDrift, 1e-10);
   EXPECT_LT(run.maxEnergyDrift, 3e-7);
   EXPECT_EQ(flips(run.orientations).size(), referenceFlips().size());
@@ -129,21 +184,11 @@ TEST(Dzhanibekov, TutorialIntegratorNeverFlips) {
 
 TEST(Dzhanibekov, SplittingOrderChangesTheError) {
   // Same body, same step, another axis order: the default is measurably better (docs/theory.md).
-  WorldSettings settings;
-  settings.substeps = 1;  // the integrator alone at dt = 1/60, as the figures in docs/theory.md
-  settings.gravity.setZero();
-  settings.angularIntegrator = AngularIntegrator::Symplectic2;
-  settings.splittingAxes = SplittingAxes{0, 2, 1};
-  World world(settings);
-  BodyDef def;
-  def.shape = collision::Box{kHalfExtents};
-  def.angularVelocity = kSpin;
-  const BodyId id = world.createBody(def);
-  for (int i = 0; i < kStepsTo20s; ++i) world.step(kDt);
-  const double other = world.body(id).orientation().angularDistance(reference()[kStepsTo20s].orientation);
-  const double best = simulate(AngularIntegrator::Symplectic2).orientations[kStepsTo20s].angularDistance(
-      reference()[kStepsTo20s].orientation);
-  EXPECT_GT(other, 5.0 * best);
+  const Trajectory other = simulateSplitting(2, SplittingAxes{0, 2, 1});
+  const Trajectory best = simulateSplitting(2);
+  const Quat& expected = reference()[kStepsTo20s].orientation;
+  EXPECT_GT(other.orientations[kStepsTo20s].angularDistance(expected),
+            5.0 * best.orientations[kStepsTo20s].angularDistance(expected));
 }
 
 }  // namespace

@@ -20,9 +20,11 @@ enum class AngularIntegrator {
   /// slightly dissipative; keeps |L| only approximately.
   ImplicitGyroscopic,
   /// Free rotation split into exact rotations about the principal axes (Strang, second order):
-  /// world angular momentum kept to round-off, energy bounded.
+  /// world angular momentum kept to round-off, energy bounded. Bodies in contact take it every
+  /// substep; a body that touches nothing moves once per step with `integrateFreeRotation`.
   Symplectic2,
-  /// Yoshida's fourth-order composition of three Symplectic2 steps.
+  /// Yoshida's fourth-order composition of three Symplectic2 steps for bodies in contact; a body
+  /// that touches nothing moves once per step with `integrateFreeRotation`, as under Symplectic2.
   Symplectic4,
 };
 
@@ -56,6 +58,12 @@ Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInerti
 /// `order` is 2 or 4.
 void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h,
                        int order, const SplittingAxes& axes);
+
+/// Advances a torque-free rigid body by a whole step `h` to round-off for |w| h up to about 0.1
+/// (docs/theory.md, "Free flight"): the turn about L by |L| h / I_median applied exactly, and the
+/// remainder, two exact axis turns, composed to eighth order (Kahan and Li, 15 stages). World
+/// angular momentum is kept to round-off at any step; it is the method of contact-free bodies.
+void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h);
 
 /// The axis order that measured best (docs/theory.md, "Splitting order"): the axis of smallest
 /// moment outermost in both; the largest in the middle at second order, the intermediate one in

@@ -158,6 +158,11 @@ private:
   void solveStep(double dt);
   void integrateVelocities(double h);
   void integratePositions(double h);
+  /// Marks the awake dynamic bodies that no contact point touches (under the splitting
+  /// integrators); returns whether any body still needs the substeps.
+  bool markFreeBodies();
+  /// Moves the marked bodies over the whole step at once.
+  void integrateFreeBodies(double dt);
   void applyDamping(double dt);
   void saveMotion();
   void restoreMotion();
@@ -185,6 +190,7 @@ private:
   collision::ContactState savedContacts_;  // what a refused step puts back; capacity reused
   std::vector<Body*> bodyBySlot_;
   std::vector<std::uint32_t> islandParent_;  // union-find over slots, rebuilt every step
+  std::vector<char> freeBody_;  // per slot, from markFreeBodies: skips the substeps this step
   std::unique_ptr<detail::ImpulseSolver> solver_;
   StepProfile profile_;
   std::size_t solvedPoints_ = 0;
