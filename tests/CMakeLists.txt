@@ -29,6 +29,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/rolling_resistance_test.cpp
   dynamics/sleep_test.cpp
   dynamics/closed_box_test.cpp
+  dynamics/friction_cone_test.cpp
 )
 add_subdirectory(collision)
 add_subdirectory(scenes)

@@ -51,6 +51,22 @@ double impactSpeed(const Body& a, const Body& b, const Vec3& gravity, const Vec3
   return -std::sqrt(std::max(squared, 0.0));
 }
 
+// The one mass both friction rows of a point use: 1 / the largest eigenvalue of the tangent
+// block of the inverse effective mass, K = [[k11, k12], [k12, k22]]. One scalar keeps the
+// increment -m v_t parallel to the slip, so a sliding point is slowed exactly against its slip
+// in any direction (the diagonal masses k11^-1, k22^-1 differ under a box's corner and would
+// steer a slide sideways), and the largest eigenvalue makes it an under-relaxed step of the
+// coupled 2x2 block, which never overshoots while sticking.
+double frictionMass(const Body& a, const Body& b, const ImpulseSolver::Row& first,
+                    const ImpulseSolver::Row& second) {
+  const double linear = (a.isDynamic() ? a.inverseMass() : 0.0) + (b.isDynamic() ? b.inverseMass() : 0.0);
+  const double k11 = linear + first.crossA.dot(first.angularA) + first.crossB.dot(first.angularB);
+  const double k22 = linear + second.crossA.dot(second.angularA) + second.crossB.dot(second.angularB);
+  const double k12 = first.crossA.dot(second.angularA) + first.crossB.dot(second.angularB);
+  const double largest = 0.5 * (k11 + k22) + std::hypot(0.5 * (k11 - k22), k12);
+  return largest > 0.0 ? 1.0 / largest : 0.0;
+}
+
 }  // namespace
 
 Softness makeSoftness(double hertz, double dampingRatio, double h) {
@@ -110,8 +126,6 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.leverB = b->orientation() * cp.localB;
       p.separation = -cp.depth;
       p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
-      p.tangentMass[0] = effectiveMass(*a, *b, p.leverA, p.leverB, c.tangent[0]);
-      p.tangentMass[1] = effectiveMass(*a, *b, p.leverA, p.leverB, c.tangent[1]);
       p.normalImpulse = cp.normalImpulse;
       p.tangentImpulse[0] = cp.tangentImpulse[0];
       p.tangentImpulse[1] = cp.tangentImpulse[1];
@@ -125,6 +139,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
         row.angularA = a->isDynamic() ? Vec3(a->inverseInertiaWorld() * row.crossA) : Vec3::Zero();
         row.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * row.crossB) : Vec3::Zero();
       }
+      p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
       p.approachSpeed = impactSpeed(*a, *b, settings.gravity, c.normal,
                                     relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
                                     -cp.depth);
@@ -309,19 +324,29 @@ void ImpulseSolver::solve(double h, bool useBias) {
       applyRowImpulse(c, c.normal, p.rows[0], impulse);
     }
     // Friction after the normal rows, so that its bound uses this pass's normal impulses.
-    for (std::size_t i = 0; i < c.pointCount; ++i) {
-      Point& p = c.points[i];
-      const double bound = c.friction * p.normalImpulse;
-      for (int t = 0; t < 2; ++t) {
-        const double vt = rowVelocity(c, c.tangent[t], p.rows[1 + t]);
-        const double accumulated =
-            std::clamp(p.tangentImpulse[t] - p.tangentMass[t] * vt, -bound, bound);
-        const double impulse = accumulated - p.tangentImpulse[t];
-        p.tangentImpulse[t] = accumulated;
-        applyRowImpulse(c, c.tangent[t], p.rows[1 + t], impulse);
-      }
-    }
+    for (std::size_t i = 0; i < c.pointCount; ++i) solveFriction(c, c.points[i]);
     solveRollingAndSpin(c);
+  }
+}
+
+void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
+  // Coulomb's cone: the tangent impulse is one vector in the contact plane, bounded by the disc
+  // |J_t| <= mu J_n. Clamping each tangent on its own would bound it by a square instead, and a
+  // slide along the square's diagonal would feel sqrt(2) mu N. Both rows read the velocity
+  // before either is applied, and share one mass (frictionMass), so the increment points against
+  // the slip; while sliding, the accumulated impulse already points that way, and the clamped
+  // vector is then exactly mu J_n against the slip, as Coulomb's law has it.
+  const double bound = c.friction * p.normalImpulse;
+  double wanted[2];
+  for (int t = 0; t < 2; ++t) {
+    wanted[t] = p.tangentImpulse[t] - p.frictionMass * rowVelocity(c, c.tangent[t], p.rows[1 + t]);
+  }
+  const double length = std::hypot(wanted[0], wanted[1]);
+  const double scale = length > bound ? bound / length : 1.0;
+  for (int t = 0; t < 2; ++t) {
+    const double accumulated = scale * wanted[t];
+    applyRowImpulse(c, c.tangent[t], p.rows[1 + t], accumulated - p.tangentImpulse[t]);
+    p.tangentImpulse[t] = accumulated;
   }
 }
 

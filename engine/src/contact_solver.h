@@ -27,6 +27,11 @@ Softness makeSoftness(double hertz, double dampingRatio, double h);
 
 class ImpulseSolver {
 public:
+  struct Row {
+    Vec3 crossA = Vec3::Zero(), crossB = Vec3::Zero();      // m: r x d
+    Vec3 angularA = Vec3::Zero(), angularB = Vec3::Zero();  // 1/(kg m): I_w^-1 (r x d)
+  };
+
   /// `bodies[i]` is the body whose collision owner decodes to slot i (nullptr for free slots).
   void prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                const WorldSettings& settings, double h);
@@ -48,14 +53,11 @@ public:
   void setPasses(std::uint64_t passes) { pass_ = passes; }
 
 private:
-  struct Row {
-    Vec3 crossA = Vec3::Zero(), crossB = Vec3::Zero();      // m: r x d
-    Vec3 angularA = Vec3::Zero(), angularB = Vec3::Zero();  // 1/(kg m): I_w^-1 (r x d)
-  };
   struct Point {
     Vec3 leverA = Vec3::Zero(), leverB = Vec3::Zero();  // m, world, from each centre of mass
     double separation = 0.0;  // m, at prepare: -depth
-    double normalMass = 0.0, tangentMass[2] = {0.0, 0.0};
+    double normalMass = 0.0;
+    double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double maxNormalImpulse = 0.0;
     double approachSpeed = 0.0;   // m/s, normal relative velocity at prepare (negative approaching)
@@ -91,6 +93,8 @@ private:
   /// Torques that resist spin about the normal and rolling about the tangents, each bounded by
   /// its lever arm times the manifold's normal load, like Coulomb friction.
   static void solveRollingAndSpin(Constraint& c);
+  /// Coulomb friction at one point, the tangent impulse bounded as a vector by mu J_n.
+  static void solveFriction(Constraint& c, Point& p);
   void solveCentre(Constraint& c, double h, bool useBias);
   /// The velocity bias and softness of a normal row at `separation` (m): speculative closing,
   /// soft push-out, or Baumgarte beyond the slop, depending on the variant and `useBias`.
