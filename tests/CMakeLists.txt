@@ -30,6 +30,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/sleep_test.cpp
   dynamics/closed_box_test.cpp
   dynamics/friction_cone_test.cpp
+  dynamics/elastic_chain_test.cpp
 )
 add_subdirectory(collision)
 add_subdirectory(scenes)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "tumble/integrators.h"
 
@@ -36,17 +37,19 @@ Vec3 relativeVelocity(const Body& a, const Body& b, const Vec3& leverA, const Ve
          a.angularVelocity().cross(leverA);
 }
 
-// The normal speed at which the surfaces met (or will meet). A contact found at separation s
-// (negative: already overlapping) is not at the surface: under the bodies' relative gravity the
-// speed there differs from the speed now by up to g dt, 4% of a 1 m drop at 60 Hz and 8% of its
-// bounce height. Free flight conserves energy: v_impact^2 = v^2 - 2 a s for a relative normal
-// acceleration a.
-double impactSpeed(const Body& a, const Body& b, const Vec3& gravity, const Vec3& normal,
-                   double normalVelocity, double separation) {
-  if (normalVelocity >= 0.0) return normalVelocity;
+// What gravity alone does to B's velocity relative to A's, per second.
+Vec3 relativeGravity(const Body& a, const Body& b, const Vec3& gravity) {
   const Vec3 accelerationA = a.isDynamic() ? Vec3(a.gravityScale() * gravity) : Vec3::Zero();
   const Vec3 accelerationB = b.isDynamic() ? Vec3(b.gravityScale() * gravity) : Vec3::Zero();
-  const double normalAcceleration = (accelerationB - accelerationA).dot(normal);
+  return accelerationB - accelerationA;
+}
+
+// The normal speed at which the surfaces met (or will meet). A contact found at separation s
+// (negative: already overlapping) is not at the surface: under the bodies' relative gravity the
+// speed there differs from the speed now. Free flight conserves energy: v_impact^2 = v^2 - 2 a s
+// for a relative normal acceleration a.
+double impactSpeed(double normalAcceleration, double normalVelocity, double separation) {
+  if (normalVelocity >= 0.0) return normalVelocity;
   const double squared = normalVelocity * normalVelocity - 2.0 * normalAcceleration * separation;
   return -std::sqrt(std::max(squared, 0.0));
 }
@@ -112,6 +115,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     c.restitution = mixRestitution(a->restitution(), b->restitution());
     c.rollingResistance = mixRollingResistance(a->rollingResistance(), b->rollingResistance());
     c.spinningFriction = mixRollingResistance(a->spinningFriction(), b->spinningFriction());
+    c.normalGravity = relativeGravity(*a, *b, settings.gravity).dot(c.normal);
     c.spinMass = angularEffectiveMass(*a, *b, c.normal);
     c.rollingMass[0] = angularEffectiveMass(*a, *b, c.tangent[0]);
     c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
@@ -129,8 +133,6 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.normalImpulse = cp.normalImpulse;
       p.tangentImpulse[0] = cp.tangentImpulse[0];
       p.tangentImpulse[1] = cp.tangentImpulse[1];
-      p.maxNormalImpulse = 0.0;
-      p.impactResolved = false;
       const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
       for (std::size_t r = 0; r < 3; ++r) {
         Row& row = p.rows[r];
@@ -140,7 +142,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
         row.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * row.crossB) : Vec3::Zero();
       }
       p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
-      p.approachSpeed = impactSpeed(*a, *b, settings.gravity, c.normal,
+      p.approachSpeed = impactSpeed(c.normalGravity,
                                     relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
                                     -cp.depth);
     }
@@ -253,11 +255,24 @@ double ImpulseSolver::currentSeparation(const Constraint& c, const Motion& m, co
   return separationAtPrepare + moved.dot(c.normal);
 }
 
-void ImpulseSolver::resolveImpacts() {
+std::optional<double> ImpulseSolver::departureSpeed(const Constraint& c, double separation,
+                                                    double normalVelocity, double h) const {
+  // Not meeting within this substep: the contact stays speculative, and a later substep (or
+  // step) resolves the impact if it comes.
+  if (normalVelocity >= 0.0 || separation + normalVelocity * h > 0.0) return std::nullopt;
+  const double impactSquared = normalVelocity * normalVelocity - 2.0 * c.normalGravity * separation;
   const double threshold = settings_.restitutionThreshold;
-  const double touching = settings_.linearSlop;
-  // Each pass resolves every approaching point as a two-body collision, -(1 + e) v_n / k; a pass
-  // that finds nothing approaching ends it. A row of n touching balls needs n passes at most.
+  if (impactSquared <= threshold * threshold || impactSquared <= 0.0) return std::nullopt;
+  // Leaving the surface at -e v_impact, and back at `separation` along the same free flight.
+  const double e = c.restitution;
+  return std::sqrt(std::max(e * e * impactSquared + 2.0 * c.normalGravity * separation, 0.0));
+}
+
+void ImpulseSolver::resolveImpacts(double h) {
+  // Each pass resolves every impacting point as a two-body collision, and a pass that finds none
+  // ends it: an impact that sets a body moving towards a neighbour it then reaches within this
+  // substep is found by the next pass, which carries a Newton's cradle's momentum down the row.
+  // A row of n balls needs n passes at most.
   const int maxPasses = 2 * static_cast<int>(std::min<std::size_t>(points_, 64)) + 2;
   for (int pass = 0; pass < maxPasses; ++pass) {
     bool anyImpact = false;
@@ -265,13 +280,33 @@ void ImpulseSolver::resolveImpacts() {
     for (std::size_t n = 0; n < count; ++n) {
       Constraint& c = constraints_[(pass & 1) ? count - 1 - n : n];
       if (c.restitution == 0.0) continue;
+      const Motion motion = motionSincePrepare(c);
+      double separation[collision::kMaxManifoldPoints];
+      bool everyPointImpacts = true;
       for (std::size_t i = 0; i < c.pointCount; ++i) {
-        Point& p = c.points[i];
-        if (p.separation > touching) continue;  // not yet in contact: the step's own bounce
+        const Point& p = c.points[i];
+        separation[i] = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
         const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
-        if (vn >= -threshold) continue;
-        applyImpulse(c, p, (-(1.0 + c.restitution) * vn * p.normalMass) * c.normal);
-        p.impactResolved = true;
+        everyPointImpacts = everyPointImpacts && departureSpeed(c, separation[i], vn, h).has_value();
+      }
+      if (c.pointCount > 1 && everyPointImpacts) {
+        // A face landing flat meets the floor at all its points at once: one impulse at their
+        // centroid bounces it without the spin that resolving one corner first would give it.
+        double meanSeparation = 0.0;
+        for (std::size_t i = 0; i < c.pointCount; ++i) meanSeparation += separation[i] / double(c.pointCount);
+        const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
+        if (const std::optional<double> departure = departureSpeed(c, meanSeparation, vn, h)) {
+          const double share = (*departure - vn) * c.centreMass / double(c.pointCount);
+          for (std::size_t i = 0; i < c.pointCount; ++i) applyImpulse(c, c.points[i], share * c.normal);
+          anyImpact = true;
+        }
+      }
+      for (std::size_t i = 0; i < c.pointCount; ++i) {
+        const Point& p = c.points[i];
+        const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
+        const std::optional<double> departure = departureSpeed(c, separation[i], vn, h);
+        if (!departure) continue;
+        applyImpulse(c, p, ((*departure - vn) * p.normalMass) * c.normal);
         anyImpact = true;
       }
     }
@@ -320,7 +355,6 @@ void ImpulseSolver::solve(double h, bool useBias) {
       const double accumulated = std::max(p.normalImpulse + impulse, 0.0);
       impulse = accumulated - p.normalImpulse;
       p.normalImpulse = accumulated;
-      p.maxNormalImpulse = std::max(p.maxNormalImpulse, impulse);
       applyRowImpulse(c, c.normal, p.rows[0], impulse);
     }
     // Friction after the normal rows, so that its bound uses this pass's normal impulses.
@@ -389,32 +423,15 @@ void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
   for (std::size_t i = 0; i < c.pointCount; ++i) {
     Point& p = c.points[i];
     p.normalImpulse += share;
-    p.maxNormalImpulse = std::max(p.maxNormalImpulse, share);
     applyImpulse(c, p, share * c.normal);
   }
 }
 
-void ImpulseSolver::applyRestitution() {
-  ++pass_;
-  const double threshold = settings_.restitutionThreshold;
-  for (Constraint& c : constraints_) {
-    if (c.restitution == 0.0) continue;
-    for (std::size_t i = 0; i < c.pointCount; ++i) {
-      Point& p = c.points[i];
-      // Only points that were approaching fast and actually pushed bounce.
-      if (p.impactResolved || p.approachSpeed > -threshold || p.maxNormalImpulse == 0.0) continue;
-      const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
-      double impulse = -p.normalMass * (vn + c.restitution * p.approachSpeed);
-      const double accumulated = std::max(p.normalImpulse + impulse, 0.0);
-      impulse = accumulated - p.normalImpulse;
-      p.normalImpulse = accumulated;
-      p.maxNormalImpulse = std::max(p.maxNormalImpulse, impulse);
-      applyImpulse(c, p, impulse * c.normal);
-    }
-  }
-}
-
 void ImpulseSolver::storeImpulses() {
+  // A step makes an even number of passes (a biased one and a relaxing one per substep), so
+  // without this every step would sweep in the same orders as the one before, the biased passes
+  // always taking the points backwards; one more moves the next step on through all four.
+  ++pass_;
   for (Constraint& c : constraints_) {
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       collision::ContactPoint& cp = c.manifold->points[i];

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -35,17 +36,17 @@ public:
   /// `bodies[i]` is the body whose collision owner decodes to slot i (nullptr for free slots).
   void prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                const WorldSettings& settings, double h);
-  /// Elastic impacts happening now (touching or overlapping points approaching faster than the
-  /// restitution threshold), resolved as a sequence of pairwise collisions until none approaches:
-  /// this is what carries a Newton's cradle's momentum down the row. Points resolved here skip
-  /// the end-of-step restitution.
-  void resolveImpacts();
+  /// Impacts within the substep h about to be solved: every point of a manifold with restitution
+  /// whose gap closes within h (or that already overlaps) and that meets faster than the
+  /// restitution threshold leaves at e times its impact speed, resolved as a sequence of
+  /// two-body collisions until none is left. Soft step only; call it after the velocities have
+  /// taken the substep's forces and before warmStart.
+  void resolveImpacts(double h);
   void warmStart();
   /// One pass over every constraint. With `useBias`, penetration is pushed out (soft step:
   /// softly, at most maxPushVelocity; sequential impulse: Baumgarte beyond the slop).
   void solve(double h, bool useBias);
-  /// Bounces: re-solves the normal rows towards -e times the approach speed recorded at prepare.
-  void applyRestitution();
+  /// Writes the impulses back into the manifolds, and moves the sweep order on for the next step.
   void storeImpulses();
   std::size_t pointCount() const { return points_; }
   /// Sweeps run so far: their count orders the next sweep, so it is part of the world's state.
@@ -59,13 +60,13 @@ private:
     double normalMass = 0.0;
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
-    double maxNormalImpulse = 0.0;
-    double approachSpeed = 0.0;   // m/s, normal relative velocity at prepare (negative approaching)
+    // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
+    // approaching): the sequential impulse variant's restitution target.
+    double approachSpeed = 0.0;
     // The rows' angular parts, fixed at prepare like the lever arms: r x d for the normal and
     // the two tangents, and I_w^-1 (r x d), the spin one unit of impulse along d gives. Sparing
     // the inertia products in the sweeps halves their cost.
     std::array<Row, 3> rows{};
-    bool impactResolved = false;  // bounced by resolveImpacts this step
   };
   struct Constraint {
     collision::Manifold* manifold;
@@ -73,6 +74,7 @@ private:
     Body* b;
     Vec3 normal, tangent[2];
     double friction, restitution;
+    double normalGravity;  // m/s^2, gravity's part of B's acceleration relative to A along n
     double rollingResistance, spinningFriction;  // m, lever arms of the normal load
     double spinMass, rollingMass[2];             // kg m^2, effective inertia about n, t1, t2
     double spinImpulse, rollingImpulse[2];       // N m s, accumulated this step
@@ -107,6 +109,11 @@ private:
     Vec3 shiftA, turnA, shiftB, turnB;
   };
   static Motion motionSincePrepare(const Constraint& c);
+  /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
+  /// speed at the surface, both carried between the surface and `separation` (m) by the
+  /// bodies' relative gravity, so the bounce is as if it happened at the surface.
+  std::optional<double> departureSpeed(const Constraint& c, double separation, double normalVelocity,
+                                       double h) const;
   static double currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
                                   const Vec3& leverB, double separationAtPrepare);
 

@@ -381,7 +381,7 @@ void World::solveStep(double dt) {
 
   const bool soft = settings_.contactSolver == ContactSolver::SoftStep;
   const bool anyContacts = solvedPoints_ > 0;
-  if (anyContacts && soft) solver.resolveImpacts();
+  if (anyContacts && soft) solver.resolveImpacts(h);
   for (int i = 0; i < settings_.substeps; ++i) {
     integrateVelocities(h);
     profile.integrate += millisecondsSince(mark);
@@ -393,14 +393,12 @@ void World::solveStep(double dt) {
     integratePositions(h);
     profile.integrate += millisecondsSince(mark);
     if (anyContacts && soft) {
+      solver.resolveImpacts(h);
       for (int k = 0; k < settings_.relaxIterations; ++k) solver.solve(h, false);
     }
     profile.relax += millisecondsSince(mark);
   }
-  if (anyContacts) {
-    if (soft) solver.applyRestitution();
-    solver.storeImpulses();
-  }
+  if (anyContacts) solver.storeImpulses();
   profile.relax += millisecondsSince(mark);
   profile.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   profile_ = profile;
@@ -474,7 +472,7 @@ void World::restoreMotion() {
 
 // The solver alternates its sweep direction and point order by a pass counter that runs on from
 // step to step, so that counter is world state: a refused step winds it back and a snapshot keeps
-// it. It advances once per solve() and applyRestitution() call; this counts the calls solveStep
+// it. It advances once per solve() and storeImpulses() call; this counts the calls solveStep
 // makes, and the snapshot tests fail if the two ever disagree.
 void World::checkFinite() const {
   for (std::uint32_t i = 0; i < slots_.size(); ++i) {

@@ -102,19 +102,19 @@ std::vector<double> cradleVelocities(int ballsIn) {
 TEST(Bounce, NewtonsCradleSendsOneBallOut) {
   // Sequential pairwise impacts pass the momentum down the row.
   const std::vector<double> v = cradleVelocities(1);
-  EXPECT_GE(v[4] / 2.0, 0.95);
-  for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(v[i]), 0.05);
+  EXPECT_NEAR(v[4], 2.0, 1e-9);
+  for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(v[i]), 1e-9);
 }
 
 TEST(Bounce, NewtonsCradleSendsTwoBallsOutForTwoIn) {
-  // Ideally the last two leave at 2 m/s and the rest stop. Sequential pairwise impacts resolve
-  // the simultaneous ones in an order, which leaves (0.08, 0.08, 0.08, 1.5, 2.25) m/s
-  // (docs/solver.md): momentum exact, 94% of it in the last two, 8% of the energy left in the
-  // row. The test holds that: two out, the others nearly still, momentum conserved.
+  // The front ball of the pair meets the row first and passes its momentum down it; the rear
+  // ball then meets the front one, now at rest, and passes its own down to the last but one.
+  // Each is a two-body impact between equal masses, which swaps their velocities: the last two
+  // leave at 2 m/s and the rest stop.
   const std::vector<double> v = cradleVelocities(2);
-  EXPECT_GE((v[3] + v[4]) / 4.0, 0.9);
-  EXPECT_GT(v[3], 1.0);  // both leave, not one at 4 m/s
-  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(v[i]), 0.15);
+  EXPECT_NEAR(v[3], 2.0, 1e-9);
+  EXPECT_NEAR(v[4], 2.0, 1e-9);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(v[i]), 1e-9);
   EXPECT_NEAR(v[0] + v[1] + v[2] + v[3] + v[4], 4.0, 1e-9);  // 1 kg each
 }
 
