@@ -260,12 +260,16 @@ std::optional<double> ImpulseSolver::departureSpeed(const Constraint& c, double 
   // Not meeting within this substep: the contact stays speculative, and a later substep (or
   // step) resolves the impact if it comes.
   if (normalVelocity >= 0.0 || separation + normalVelocity * h > 0.0) return std::nullopt;
-  const double impactSquared = normalVelocity * normalVelocity - 2.0 * c.normalGravity * separation;
-  const double threshold = settings_.restitutionThreshold;
-  if (impactSquared <= threshold * threshold || impactSquared <= 0.0) return std::nullopt;
+  // In units of v_n^2, which cannot overflow however fast the bodies are.
+  const double speed = -normalVelocity;
+  const double gravityShare = 2.0 * c.normalGravity * separation / speed / speed;
+  const double impactShare = 1.0 - gravityShare;  // v_impact^2 / v_n^2
+  if (!(impactShare > 0.0) || speed * std::sqrt(impactShare) <= settings_.restitutionThreshold) {
+    return std::nullopt;
+  }
   // Leaving the surface at -e v_impact, and back at `separation` along the same free flight.
   const double e = c.restitution;
-  return std::sqrt(std::max(e * e * impactSquared + 2.0 * c.normalGravity * separation, 0.0));
+  return speed * std::sqrt(std::max(e * e * impactShare + gravityShare, 0.0));
 }
 
 void ImpulseSolver::resolveImpacts(double h) {
@@ -296,7 +300,10 @@ void ImpulseSolver::resolveImpacts(double h) {
         for (std::size_t i = 0; i < c.pointCount; ++i) meanSeparation += separation[i] / double(c.pointCount);
         const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
         if (const std::optional<double> departure = departureSpeed(c, meanSeparation, vn, h)) {
-          const double share = (*departure - vn) * c.centreMass / double(c.pointCount);
+          // The masses of now: applyImpulse turns the bodies with their current inertia, and
+          // only the matching mass makes the bounce exact and never add energy.
+          const double mass = effectiveMass(*c.a, *c.b, c.centreLeverA, c.centreLeverB, c.normal);
+          const double share = (*departure - vn) * mass / double(c.pointCount);
           for (std::size_t i = 0; i < c.pointCount; ++i) applyImpulse(c, c.points[i], share * c.normal);
           anyImpact = true;
         }
@@ -306,7 +313,8 @@ void ImpulseSolver::resolveImpacts(double h) {
         const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
         const std::optional<double> departure = departureSpeed(c, separation[i], vn, h);
         if (!departure) continue;
-        applyImpulse(c, p, ((*departure - vn) * p.normalMass) * c.normal);
+        const double mass = effectiveMass(*c.a, *c.b, p.leverA, p.leverB, c.normal);
+        applyImpulse(c, p, ((*departure - vn) * mass) * c.normal);
         anyImpact = true;
       }
     }
