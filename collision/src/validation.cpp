@@ -1,6 +1,8 @@
 #include "tumble/internal/validation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -64,6 +66,120 @@ Pose checkedPose(const Pose& pose, std::string_view field) {
   requirePosition(pose.position, prefix + ".position");
   requireUnitQuaternion(pose.orientation, prefix + ".orientation");
   return {pose.position, pose.orientation.normalized()};
+}
+
+namespace {
+
+// The code point that starts at text[i], advancing i past it; empty for a byte that does not
+// start a well-formed UTF-8 sequence (overlong forms, surrogates and values above U+10FFFF
+// included), advancing i by that one byte.
+std::optional<char32_t> decodeUtf8(std::string_view text, std::size_t& i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  std::size_t length = 0;
+  char32_t code = 0;
+  char32_t smallest = 0;
+  if (lead < 0x80) {
+    ++i;
+    return lead;
+  } else if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2, code = lead & 0x1Fu, smallest = 0x80;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3, code = lead & 0x0Fu, smallest = 0x800;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4, code = lead & 0x07u, smallest = 0x10000;
+  } else {
+    ++i;
+    return std::nullopt;
+  }
+  if (text.size() - i < length) {
+    ++i;
+    return std::nullopt;
+  }
+  for (std::size_t k = 1; k < length; ++k) {
+    const unsigned char next = byte(i + k);
+    if ((next & 0xC0u) != 0x80u) {
+      ++i;
+      return std::nullopt;
+    }
+    code = (code << 6) | (next & 0x3Fu);
+  }
+  if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+    ++i;
+    return std::nullopt;
+  }
+  i += length;
+  return code;
+}
+
+bool isControl(char32_t code) { return code < 0x20 || (code >= 0x7F && code <= 0x9F); }
+
+std::string hex(unsigned value, int digits) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%0*X", digits, value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string textProblem(std::string_view text, std::size_t maxBytes) {
+  if (text.size() > maxBytes) {
+    return "must be at most " + std::to_string(maxBytes) + " bytes long, got " +
+           std::to_string(text.size());
+  }
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t at = i;
+    const std::optional<char32_t> code = decodeUtf8(text, i);
+    if (!code) {
+      return "must be valid UTF-8 (byte 0x" + hex(static_cast<unsigned char>(text[at]), 2) +
+             " at byte offset " + std::to_string(at) + " is not)";
+    }
+    if (isControl(*code)) {
+      return "must not contain control characters (U+" + hex(*code, 4) + " at byte offset " +
+             std::to_string(at) + ")";
+    }
+  }
+  return {};
+}
+
+void requireName(std::string_view name, std::string_view field) {
+  const std::string problem = textProblem(name, kMaxNameBytes);
+  if (!problem.empty()) tumble::detail::throwField(field, quotedForMessage(name), problem);
+}
+
+namespace {
+
+std::string escaped(std::string_view text, bool quoting) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t at = i;
+    const std::optional<char32_t> code = decodeUtf8(text, i);
+    if (!code) {
+      out += "\\x" + hex(static_cast<unsigned char>(text[at]), 2);
+    } else if (isControl(*code)) {
+      out += "\\u" + hex(*code, 4);
+    } else {
+      if (quoting && (*code == '"' || *code == '\\')) out += '\\';
+      out.append(text, at, i - at);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) { return escaped(text, false); }
+
+std::string quotedForMessage(std::string_view text) {
+  constexpr std::size_t kShown = 64;
+  if (text.size() <= kShown) return '"' + escaped(text, true) + '"';
+  std::size_t cut = kShown;
+  // Cut before a character rather than through it (a sequence has at most 3 continuation bytes).
+  for (int back = 0; back < 3 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u; ++back) {
+    --cut;
+  }
+  return '"' + escaped(text.substr(0, cut), true) + "\"...";
 }
 
 }  // namespace tumble::collision::detail

@@ -46,6 +46,7 @@ Body Body::fromDef(const BodyDef& def) {
   requireInRange(def.restitution, 0.0, 1.0, "restitution");
   requireNonNegative(def.rollingResistance, "rolling_resistance");
   requireNonNegative(def.spinningFriction, "spinning_friction");
+  collision::detail::requireName(def.name, "name");
 
   Body body;
   body.type_ = def.type;

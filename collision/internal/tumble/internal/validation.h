@@ -3,6 +3,8 @@
 // collision module word a bad value the same way. Each throws tumble::Error "field = value: reason".
 // Internal: on the include path of Tumble's own sources only, never installed.
 
+#include <cstddef>
+#include <string>
 #include <string_view>
 
 #include "tumble/math.h"
@@ -28,5 +30,24 @@ void requireUnitQuaternion(const Quat& q, std::string_view field);
 /// requireUnitQuaternion (fields `field.position`, `field.orientation`); returns it with the
 /// orientation renormalised.
 Pose checkedPose(const Pose& pose, std::string_view field);
+
+/// The longest name a body or a scene may have, in bytes of UTF-8: room for any label a person
+/// would type, and short enough that a message quoting it stays one line.
+inline constexpr std::size_t kMaxNameBytes = 256;
+
+/// Why `text` cannot be shown as a name or a line of text, or empty when it can: it must be valid
+/// UTF-8, hold no control character (C0, DEL or C1, which a terminal would obey rather than
+/// print) and be at most `maxBytes` long. The reason names the first offending byte.
+std::string textProblem(std::string_view text, std::size_t maxBytes);
+/// A name (at most kMaxNameBytes) that textProblem accepts; else throws
+/// `field = "QUOTED": reason`, the name quoted by quotedForMessage.
+void requireName(std::string_view name, std::string_view field);
+
+/// `text` with every control character and every byte that is not UTF-8 written as an escape
+/// (`\u001B`, `\xFF`), so that echoing untrusted text in a message can never drive a terminal.
+std::string printable(std::string_view text);
+/// printable(text) between double quotes, with `"` and `\` escaped, cut to its first 64 bytes
+/// (then `...`) so that a long value cannot swamp the message.
+std::string quotedForMessage(std::string_view text);
 
 }  // namespace tumble::collision::detail
