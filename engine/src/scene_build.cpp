@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "scene_build.h"
+#include "tumble/internal/validation.h"
 
 namespace tumble {
 
@@ -31,7 +32,10 @@ std::unique_ptr<World> buildSceneWorld(const Scene& scene, const std::string& so
       world->createBody(def);
     } catch (const Error& e) {
       std::string reason = e.what();
-      if (!def.name.empty()) reason += " (body '" + def.name + "')";
+      // A name that was itself refused is already in the message, quoted with escapes.
+      if (!def.name.empty() && collision::detail::textProblem(def.name, kMaxSceneNameBytes).empty()) {
+        reason += " (body '" + def.name + "')";
+      }
       throw SceneError(source, "bodies[" + std::to_string(i) + "]", reason);
     }
   }
@@ -41,6 +45,11 @@ std::unique_ptr<World> buildSceneWorld(const Scene& scene, const std::string& so
 }  // namespace detail
 
 std::unique_ptr<World> buildWorld(const Scene& scene) {
+  // The name heads every message below, so it must be fit to print first.
+  if (const std::string problem = collision::detail::textProblem(scene.name, kMaxSceneNameBytes);
+      !problem.empty()) {
+    throw SceneError("scene", "name", problem + ", got " + collision::detail::quotedForMessage(scene.name));
+  }
   return detail::buildSceneWorld(scene, scene.name.empty() ? "scene" : "scene '" + scene.name + "'");
 }
 

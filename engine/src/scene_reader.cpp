@@ -2,27 +2,37 @@
 // path; what only World knows how to judge (friction ranges, mass rules) is checked afterwards by
 // building a throwaway world, and reported against the body's path.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <initializer_list>
-#include <set>
 #include <sstream>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "scene_build.h"
+#include "tumble/internal/validation.h"
 #include "tumble/scene.h"
 
 namespace tumble {
 namespace {
 
+static_assert(kMaxSceneNameBytes == collision::detail::kMaxNameBytes,
+              "a scene file takes exactly the body names World takes");
+
 // Ordered, so that an unknown key is reported in the order the file gives them.
 using Json = nlohmann::ordered_json;
 
+// A key comes from the file and may hold anything; printable keeps it from driving a terminal
+// when the path is shown.
 std::string child(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
+  const std::string shown = collision::detail::printable(key);
+  return path.empty() ? shown : path + "." + shown;
 }
 
 std::string element(const std::string& path, std::size_t index) {
@@ -55,16 +65,29 @@ public:
     const Json* format = find(root, "format");
     if (!format) fail("format", "missing required key (expected \"" + std::string(kSceneFormat) + "\")");
     if (string(*format, "format") != kSceneFormat) {
-      fail("format", "unsupported format \"" + format->get<std::string>() + "\" (this version reads \"" +
-                         std::string(kSceneFormat) + "\")");
+      fail("format", "unsupported format " + quoted(format->get<std::string>()) +
+                         " (this version reads \"" + std::string(kSceneFormat) + "\")");
     }
-    if (const Json* v = find(root, "name")) scene.name = string(*v, "name");
-    if (const Json* v = find(root, "description")) scene.description = string(*v, "description");
+    if (const Json* v = find(root, "name")) scene.name = text(*v, "name", kMaxSceneNameBytes);
+    if (const Json* v = find(root, "description")) {
+      scene.description = text(*v, "description", kMaxSceneDescriptionBytes);
+    }
     if (const Json* v = find(root, "world")) readWorld(*v, "world", scene);
     if (const Json* v = find(root, "bodies")) {
       if (!v->is_array()) wrongType(*v, "bodies", "an array");
+      scene.bodies.reserve(v->size());
+      // The command line's CSV tells bodies apart by name alone, so two bodies of one name would
+      // make its rows ambiguous. Unnamed bodies are told apart by index.
+      std::unordered_map<std::string, std::size_t> firstWithName;
       for (std::size_t i = 0; i < v->size(); ++i) {
         scene.bodies.push_back(readBody((*v)[i], element("bodies", i)));
+        const std::string& name = scene.bodies.back().name;
+        if (name.empty()) continue;
+        if (const auto [first, added] = firstWithName.emplace(name, i); !added) {
+          fail(child(element("bodies", i), "name"),
+               "duplicate name " + quoted(name) + ", already given to " +
+                   element("bodies", first->second) + " (body names in a scene file must be unique)");
+        }
       }
     }
     return scene;
@@ -121,7 +144,9 @@ private:
                    "rolling_resistance", "spinning_friction", "linear_damping", "angular_damping",
                    "gravity_scale"});
     BodyDef def;
-    if (const Json* v = find(body, "name")) def.name = string(*v, child(path, "name"));
+    if (const Json* v = find(body, "name")) {
+      def.name = text(*v, child(path, "name"), kMaxSceneNameBytes);
+    }
     if (const Json* v = find(body, "type")) {
       def.type = named(*v, child(path, "type"), "body type", bodyTypeFromName,
                        {"dynamic", "static", "kinematic"});
@@ -197,7 +222,7 @@ private:
       def.shape = collision::Cone{positive(required(params, at, "radius"), child(at, "radius")),
                                   positive(required(params, at, "height"), child(at, "height"))};
     } else {
-      fail(at, "unknown shape \"" + kind + "\" (expected sphere, box or cone)");
+      fail(at, "unknown shape " + quoted(kind) + " (expected sphere, box or cone)");
     }
   }
 
@@ -264,6 +289,17 @@ private:
     return value.get<std::string>();
   }
 
+  // A string that is shown to people (a name, a description), so it may hold no control
+  // character; nlohmann has already refused text that is not UTF-8.
+  std::string text(const Json& value, const std::string& path, std::size_t maxBytes) const {
+    std::string s = string(value, path);
+    const std::string problem = collision::detail::textProblem(s, maxBytes);
+    if (!problem.empty()) fail(path, problem + ", got " + quoted(s));
+    return s;
+  }
+
+  static std::string quoted(std::string_view s) { return collision::detail::quotedForMessage(s); }
+
   void requireArray(const Json& value, const std::string& path, std::size_t size) const {
     if (!value.is_array()) wrongType(value, path, "an array of " + std::to_string(size) + " numbers");
     if (value.size() != size) {
@@ -304,7 +340,7 @@ private:
     const std::string name = string(value, path);
     const auto found = lookup(name);
     if (!found) {
-      fail(path, "unknown " + std::string(what) + " \"" + name + "\" (expected one of " +
+      fail(path, "unknown " + std::string(what) + " " + quoted(name) + " (expected one of " +
                      listOf(names) + ")");
     }
     return *found;
@@ -323,74 +359,148 @@ std::string withoutExceptionId(const char* what) {
   return message;
 }
 
-// nlohmann keeps the last of two equal keys without a word; in a scene file that is always a
-// mistake (a second "mass" meant for another body), so the parse callback tracks where it is
-// and stops at the first repeat.
-class DuplicateKeyCheck {
+// Builds the tree itself from nlohmann's SAX events. nlohmann's own callback parser rescans an
+// array after each element it adds, so its time grows with the square of the array's length;
+// this builder adds each value in constant time. On the way it checks what the tree could not
+// show afterwards (nlohmann keeps the last of two equal keys without a word, and in a scene file a
+// repeat is always a mistake: a second "mass" meant for another body), and the limits that stop
+// a hostile file before it fills memory.
+class DocumentBuilder {
 public:
-  explicit DuplicateKeyCheck(const std::string& source) : source_(source) {}
+  explicit DocumentBuilder(const std::string& source) : source_(source) {}
 
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    using Event = Json::parse_event_t;
-    switch (event) {
-      case Event::object_start: stack_.push_back({true}); break;
-      case Event::array_start: stack_.push_back({false}); break;
-      case Event::key: {
-        Frame& top = stack_.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) {
-          throw SceneError(source_, child(location(stack_.size() - 1), top.key),
-                           "duplicate key (each key may appear once in an object)");
-        }
-        break;
-      }
-      case Event::value: advance(); break;
-      case Event::object_end:
-      case Event::array_end:
-        stack_.pop_back();
-        advance();
-        break;
+  Json take() { return std::move(root_); }
+
+  bool null() { return put(Json(nullptr)); }
+  bool boolean(bool value) { return put(Json(value)); }
+  bool number_integer(Json::number_integer_t value) { return put(Json(value)); }
+  bool number_unsigned(Json::number_unsigned_t value) { return put(Json(value)); }
+  bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) {
+    return put(Json(value));
+  }
+  bool string(Json::string_t& value) { return put(Json(std::move(value))); }
+  bool binary(Json::binary_t& value) { return put(Json::binary(std::move(value))); }  // not in JSON text
+  bool start_object(std::size_t /*unknown size*/) { return open(Json::object()); }
+  bool start_array(std::size_t /*unknown size*/) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(Json::string_t& key) {
+    Frame& top = stack_.back();
+    if (!top.keys.insert(key).second) {
+      throw SceneError(source_, child(location(stack_.size() - 1), key),
+                       "duplicate key (each key may appear once in an object)");
     }
+    top.key = std::move(key);
     return true;
+  }
+
+  bool parse_error(std::size_t /*position*/, const std::string& /*last token*/,
+                   const Json::exception& e) {
+    // parse_error carries "at line L, column C"; out_of_range (a number too large) carries none.
+    // The token nlohmann quotes may hold any byte of the file, hence printable.
+    throw SceneError(source_, "",
+                     "malformed JSON: " + collision::detail::printable(withoutExceptionId(e.what())));
   }
 
 private:
   struct Frame {
-    bool object;
-    std::set<std::string> keys{};
-    std::string key{};       // the member being read, in an object
-    std::size_t index = 0;   // the element being read, in an array
+    Json value;                             // the object or array being filled
+    std::unordered_set<std::string> keys{}; // an object's keys so far
+    std::string key{};                      // the member being read, in an object
   };
 
-  void advance() {
-    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+  bool open(Json container) {
+    if (stack_.size() == kMaxSceneDepth) {
+      throw SceneError(source_, location(stack_.size()),
+                       "nested more than " + std::to_string(kMaxSceneDepth) +
+                           " arrays and objects deep (the most a scene file may nest)");
+    }
+    stack_.push_back(Frame{std::move(container)});
+    return true;
   }
 
-  // The JSON path of the container at depth `depth`.
+  bool close() {
+    Json done = std::move(stack_.back().value);
+    stack_.pop_back();
+    return put(std::move(done));
+  }
+
+  bool put(Json value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      return true;
+    }
+    Frame& top = stack_.back();
+    if (top.value.is_object()) {
+      // Straight onto the ordered map's vector: its own insert searches the keys, which the set
+      // above has already done.
+      top.value.get_ref<Json::object_t&>().emplace_back(std::move(top.key), std::move(value));
+    } else {
+      Json::array_t& array = top.value.get_ref<Json::array_t&>();
+      if (array.size() == kMaxSceneBodies && inBodies()) {
+        throw SceneError(source_, "bodies",
+                         "more than " + std::to_string(kMaxSceneBodies) +
+                             " bodies (the most a scene file may hold)");
+      }
+      array.push_back(std::move(value));
+    }
+    return true;
+  }
+
+  // Whether the top of the stack is the top-level "bodies" array.
+  bool inBodies() const {
+    return stack_.size() == 2 && stack_[0].value.is_object() && stack_[0].key == "bodies";
+  }
+
+  // The JSON path of the container at depth `depth` (0 is the top-level value).
   std::string location(std::size_t depth) const {
     std::string path;
     for (std::size_t i = 0; i < depth; ++i) {
-      path = stack_[i].object ? child(path, stack_[i].key) : element(path, stack_[i].index);
+      path = stack_[i].value.is_object() ? child(path, stack_[i].key)
+                                         : element(path, stack_[i].value.size());
     }
     return path;
   }
 
   const std::string& source_;
   std::vector<Frame> stack_;
+  Json root_;
 };
+
+// Where byte `offset` of `text` lies, as "line L, column C" counting both from 1.
+std::string lineAndColumn(std::string_view text, std::size_t offset) {
+  const std::string_view before = text.substr(0, offset);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+  const std::size_t lineStart = before.rfind('\n');
+  const std::size_t column = lineStart == std::string_view::npos ? offset + 1 : offset - lineStart;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string sizeLimit() {
+  return std::to_string(kMaxSceneBytes) + " bytes (" + std::to_string(kMaxSceneBytes >> 20) +
+         " MiB)";
+}
 
 }  // namespace
 
 Scene parseScene(std::string_view json, std::string_view sourceName) {
   const std::string source(sourceName);
-  Json root;
-  try {
-    root = Json::parse(json.begin(), json.end(), DuplicateKeyCheck(source));
-  } catch (const Json::exception& e) {
-    // parse_error carries "at line L, column C"; out_of_range (a number too large) carries none.
-    throw SceneError(source, "", "malformed JSON: " + withoutExceptionId(e.what()));
+  if (json.size() > kMaxSceneBytes) {
+    throw SceneError(source, "", std::to_string(json.size()) + " bytes, more than the " +
+                                     sizeLimit() + " a scene file may have");
   }
-  Scene scene = SceneReader(source).read(root);
+  // nlohmann stops at a NUL byte as at the end of the text, and would take whatever follows it
+  // for nothing; a scene file is text, so any NUL is an error.
+  if (const std::size_t nul = json.find('\0'); nul != std::string_view::npos) {
+    throw SceneError(source, "", "malformed JSON: NUL byte at " + lineAndColumn(json, nul) +
+                                     " (byte offset " + std::to_string(nul) + ")");
+  }
+  DocumentBuilder builder(source);
+  // Strict: anything but white space after the top-level value is a parse error.
+  Json::sax_parse(json.begin(), json.end(), &builder, nlohmann::json::input_format_t::json,
+                  /*strict=*/true);
+  Scene scene = SceneReader(source).read(builder.take());
   detail::buildSceneWorld(scene, source);  // what World rejects, reported now rather than later
   return scene;
 }
@@ -402,12 +512,21 @@ Scene loadScene(const std::filesystem::path& file) {
     throw SceneError(source, "", std::filesystem::exists(file, ec) ? "not a regular file"
                                                                   : "no such file");
   }
+  // Refused before it is read, so that a huge file costs no memory; read in bounded pieces as
+  // well, in case it grows meanwhile.
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > kMaxSceneBytes) {
+    throw SceneError(source, "", std::to_string(size) + " bytes, more than the " + sizeLimit() +
+                                     " a scene file may have");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(source, "", "cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in.good() && !in.eof()) throw SceneError(source, "", "cannot read the file");
-  return parseScene(text.str(), source);
+  std::string text;
+  char buffer[1 << 16];
+  while (text.size() <= kMaxSceneBytes && in.read(buffer, sizeof buffer).gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw SceneError(source, "", "cannot read the file");
+  return parseScene(text, source);
 }
 
 }  // namespace tumble

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <unordered_map>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
+#include "tumble/internal/validation.h"
 #include "tumble/scene.h"
 
 namespace tumble {
@@ -47,6 +49,35 @@ void requireDefaultsWithoutKeys(const WorldSettings& s) {
   check(s.sleepLinearSpeed == d.sleepLinearSpeed, "sleep_linear_speed");
   check(s.sleepAngularSpeed == d.sleepAngularSpeed, "sleep_angular_speed");
   check(s.sleepTime == d.sleepTime, "sleep_time");
+}
+
+// Text the reader would refuse (and that nlohmann could not even write, if it is not UTF-8).
+void requireText(const std::string& text, std::size_t maxBytes, const std::string& field) {
+  const std::string problem = collision::detail::textProblem(text, maxBytes);
+  if (!problem.empty()) {
+    tumble::detail::throwField(field, collision::detail::quotedForMessage(text), problem);
+  }
+}
+
+// What the reader checks across bodies: how many there are, and that each name is unique.
+void requireReadableBodies(const std::vector<BodyDef>& bodies) {
+  if (bodies.size() > kMaxSceneBodies) {
+    tumble::detail::throwField("bodies", bodies.size(),
+                               "a scene file may hold at most " + std::to_string(kMaxSceneBodies) +
+                                   " bodies");
+  }
+  std::unordered_map<std::string, std::size_t> firstWithName;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const std::string field = "bodies[" + std::to_string(i) + "].name";
+    const std::string& name = bodies[i].name;
+    requireText(name, kMaxSceneNameBytes, field);
+    if (name.empty()) continue;
+    if (const auto [first, added] = firstWithName.emplace(name, i); !added) {
+      tumble::detail::throwField(field, collision::detail::quotedForMessage(name),
+                                 "already the name of bodies[" + std::to_string(first->second) +
+                                     "]; body names in a scene file must be unique");
+    }
+  }
 }
 
 Json worldJson(const Scene& scene) {
@@ -183,18 +214,27 @@ void writePretty(std::string& out, const Json& value, int indent) {
 }  // namespace
 
 std::string toJson(const Scene& scene) {
-  Json root = Json::object();
-  root["format"] = kSceneFormat;
-  root["name"] = scene.name;
-  root["description"] = scene.description;
-  root["world"] = worldJson(scene);
-  Json bodies = Json::array();
-  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    bodies.push_back(bodyJson(scene.bodies[i], "bodies[" + std::to_string(i) + "]"));
-  }
-  root["bodies"] = std::move(bodies);
+  requireText(scene.name, kMaxSceneNameBytes, "name");
+  requireText(scene.description, kMaxSceneDescriptionBytes, "description");
+  requireReadableBodies(scene.bodies);
   std::string out;
-  writePretty(out, root, 0);
+  try {
+    Json root = Json::object();
+    root["format"] = kSceneFormat;
+    root["name"] = scene.name;
+    root["description"] = scene.description;
+    root["world"] = worldJson(scene);
+    Json bodies = Json::array();
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+      bodies.push_back(bodyJson(scene.bodies[i], "bodies[" + std::to_string(i) + "]"));
+    }
+    root["bodies"] = std::move(bodies);
+    writePretty(out, root, 0);
+  } catch (const nlohmann::json::exception& e) {
+    // The checks above leave nlohmann nothing to refuse; should one ever be missed, the caller
+    // still gets the one exception type Tumble throws.
+    throw Error("scene: cannot be written as JSON: " + collision::detail::printable(e.what()));
+  }
   out += '\n';
   return out;
 }

@@ -3,6 +3,8 @@ tumble_test_suite(tumble_scene_tests
   scene_catalog_test.cpp
   scene_contents_test.cpp
   scene_errors_test.cpp
+  scene_limits_test.cpp
+  scene_names_test.cpp
   scene_round_trip_test.cpp
   scene_tutorial_test.cpp
 )
@@ -15,3 +17,18 @@ if(TARGET tumble)
   target_compile_definitions(tumble_scene_tests PRIVATE TUMBLE_CLI="$<TARGET_FILE:tumble>")
   add_dependencies(tumble_scene_tests tumble)
 endif()
+
+# The large scene files of scene_limits_test read in a few seconds; a read that hangs (parsing
+# that is no longer linear, say) is stopped instead of stalling the run. The discovered tests exist only
+# once the file that gtest_discover_tests writes is read, so the timeout goes in a file read after it.
+set(scene_limits_timeout ${CMAKE_CURRENT_BINARY_DIR}/scene_limits_timeout.cmake)
+file(WRITE ${scene_limits_timeout}
+  "foreach(test SceneLimits.TheMostBodiesAFileMayHoldRead SceneLimits.TheMostBodiesPiledOnOneSpotRead\n"
+  "    SceneLimits.TheLongestSceneToJsonWritesReadsBack SceneLimits.OneBodyMoreIsRefusedByName\n"
+  "    SceneLimits.ManyEmptyBodiesAreRefusedQuickly SceneLimits.AnyOtherLongArrayIsReadInLinearTime\n"
+  "    SceneLimits.ObjectsWithManyKeysAreReadInLinearTime)\n"
+  "  if(TEST \${test})\n"
+  "    set_tests_properties(\${test} PROPERTIES TIMEOUT 120)\n"
+  "  endif()\n"
+  "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${scene_limits_timeout})

@@ -19,6 +19,18 @@ std::string sceneWith(const std::string& bodies, const std::string& extra = "") 
 }
 
 const std::string kGoodBody = R"({"name": "ok", "shape": {"sphere": {"radius": 0.5}}})";
+// Any number of these may share a scene: only names must be unique.
+const std::string kUnnamedBody = R"({"shape": {"sphere": {"radius": 0.5}}})";
+
+// A body named by the JSON string literal `name` (the text between the quotes).
+std::string bodyNamed(const std::string& name) {
+  return R"({"name": ")" + name + R"(", "shape": {"sphere": {"radius": 0.5}}})";
+}
+
+// `depth` arrays, one inside the other, around a 1.
+std::string nestedArrays(std::size_t depth) {
+  return std::string(depth, '[') + "1" + std::string(depth, ']');
+}
 
 struct BadScene {
   const char* name;    // the test's name
@@ -46,7 +58,7 @@ TEST_P(SceneErrors, NameTheFilePathAndReason) {
   }
 }
 
-const std::string kThreeGood = kGoodBody + "," + kGoodBody + "," + kGoodBody + ",";
+const std::string kThreeGood = kGoodBody + "," + kUnnamedBody + "," + kUnnamedBody + ",";
 
 INSTANTIATE_TEST_SUITE_P(SceneErrors, SceneErrors, ::testing::Values(
     BadScene{"Empty", "", {"malformed JSON"}},
@@ -54,6 +66,21 @@ INSTANTIATE_TEST_SUITE_P(SceneErrors, SceneErrors, ::testing::Values(
              "{\n  \"format\": \"tumble-scene/1\",\n  \"name\": oops\n}",
              {"malformed JSON", "line 3", "column"}},
     BadScene{"TrailingComma", sceneWith(kGoodBody + ","), {"malformed JSON", "line 1"}},
+    // nlohmann takes a NUL for the end of the text; whatever followed it went unread.
+    BadScene{"NulAfterTheValue", sceneWith(kGoodBody) + std::string("\0\"trailing\"", 11),
+             {"malformed JSON: NUL byte at line 1, column 110 (byte offset 109)"}},
+    BadScene{"NulInsideTheValue",
+             "{\"format\": \"tumble-scene/1\",\n" + std::string("\0", 1) + "\"bodies\": []}",
+             {"malformed JSON: NUL byte at line 2, column 1 (byte offset 29)"}},
+    BadScene{"GarbageAfterTheValue", sceneWith(kGoodBody) + "\n  x",
+             {"malformed JSON", "line 2, column 3", "expected end of input"}},
+    BadScene{"SecondTopLevelValue", sceneWith(kGoodBody) + " {}",
+             {"malformed JSON", "line 1", "expected end of input"}},
+    BadScene{"NotUtf8", sceneWith(bodyNamed("caf\xe9")),
+             {"malformed JSON", "ill-formed UTF-8", "caf\\xE9"}},
+    BadScene{"TooDeep",
+             R"({"format": "tumble-scene/1", "world": {"gravity": )" + nestedArrays(31) + "}}",
+             {"world.gravity[0][0]", "[0][0]: nested more than 32 arrays and objects deep"}},
     BadScene{"NumberTooLarge", sceneWith(R"({"shape": {"sphere": {"radius": 1e400}}})"),
              {"malformed JSON", "1e400"}},
     BadScene{"NotAnObject", "[1, 2]", {"expected an object, got array"}},
@@ -120,6 +147,38 @@ INSTANTIATE_TEST_SUITE_P(SceneErrors, SceneErrors, ::testing::Values(
              {"bodies[0].type: unknown body type \"ghost\"", "dynamic, static, kinematic"}},
     BadScene{"NameNotAString", sceneWith(R"({"shape": {"sphere": {"radius": 1}}, "name": 7})"),
              {"bodies[0].name: expected a string, got number"}},
+    BadScene{"NameWithEscapeSequence", sceneWith(kGoodBody + "," + bodyNamed(R"(\u001b[2Jred)")),
+             {"bodies[1].name: must not contain control characters (U+001B at byte offset 0), "
+              "got \"\\u001B[2Jred\""}},
+    BadScene{"NameWithNul", sceneWith(bodyNamed(R"(a\u0000b)")),
+             {"bodies[0].name: must not contain control characters (U+0000 at byte offset 1)"}},
+    BadScene{"NameWithNewline", sceneWith(bodyNamed(R"(a\nb)")),
+             {"bodies[0].name: must not contain control characters (U+000A at byte offset 1)"}},
+    BadScene{"NameWithDelete", sceneWith(bodyNamed(R"(ab\u007f)")),
+             {"bodies[0].name: must not contain control characters (U+007F at byte offset 2)"}},
+    BadScene{"NameWithC1Control", sceneWith(bodyNamed(R"(\u009b31m)")),
+             {"bodies[0].name: must not contain control characters (U+009B at byte offset 0)",
+              "\\u009B31m"}},
+    BadScene{"NameTooLong", sceneWith(bodyNamed(std::string(257, 'n'))),
+             {"bodies[0].name: must be at most 256 bytes long, got 257", "nnn\"..."}},
+    BadScene{"SceneNameWithControl", R"({"format": "tumble-scene/1", "name": "x\u0007"})",
+             {"name: must not contain control characters (U+0007 at byte offset 1)"}},
+    BadScene{"DescriptionWithControl",
+             R"({"format": "tumble-scene/1", "description": "one\ntwo"})",
+             {"description: must not contain control characters (U+000A at byte offset 3)"}},
+    BadScene{"DescriptionTooLong",
+             R"({"format": "tumble-scene/1", "description": ")" + std::string(1025, 'd') + "\"}",
+             {"description: must be at most 1024 bytes long, got 1025"}},
+    BadScene{"DuplicateBodyName",
+             sceneWith(bodyNamed("a") + "," + kUnnamedBody + "," + bodyNamed("b") + "," + bodyNamed("a")),
+             {"bodies[3].name: duplicate name \"a\", already given to bodies[0]"}},
+    BadScene{"UnknownKeyWithEscapeSequence", sceneWith(kGoodBody, R"("\u001b]0;x\u0007": 1, )"),
+             {"\\u001B]0;x\\u0007: unknown key"}},
+    BadScene{"UnknownShapeWithEscapeSequence", sceneWith(R"({"shape": {"\u009b2J": {}}})"),
+             {"bodies[0].shape.\\u009B2J: unknown shape \"\\u009B2J\""}},
+    BadScene{"UnknownBodyTypeWithEscapeSequence",
+             sceneWith(R"({"shape": {"sphere": {"radius": 1}}, "type": "\u001b[5m"})"),
+             {"bodies[0].type: unknown body type \"\\u001B[5m\""}},
     BadScene{"UnknownIntegrator", sceneWith(kGoodBody, R"("world": {"integrator": "rk4"}, )"),
              {"world.integrator: unknown integrator \"rk4\"", "symplectic2"}},
     BadScene{"UnknownSolver", sceneWith(kGoodBody, R"("world": {"solver": "pgs"}, )"),
@@ -154,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(SceneErrors, SceneErrors, ::testing::Values(
              {"world: duplicate key"}},
     // What World itself rejects is reported against the body's path.
     BadScene{"NegativeFriction",
-             sceneWith(kGoodBody + "," + kGoodBody +
+             sceneWith(kGoodBody + "," + kUnnamedBody +
                        R"(, {"name": "crate", "shape": {"box": {"size": [1, 1, 1]}}, "friction": -0.5})"),
              {"bodies[2]: friction = -0.5", "zero or more", "crate"}},
     BadScene{"RestitutionAboveOne",
@@ -164,6 +223,45 @@ INSTANTIATE_TEST_SUITE_P(SceneErrors, SceneErrors, ::testing::Values(
              sceneWith(R"({"shape": {"sphere": {"radius": 1}}, "angular_damping": -1})"),
              {"bodies[0]: angular_damping = -1"}}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// Whatever a file holds, the message is safe to print: no control character and no byte that is
+// not UTF-8 reaches it raw, whichever check refuses the file.
+TEST_P(SceneErrors, ArePrintable) {
+  try {
+    parseScene(GetParam().json, "scenes/bad.json");
+  } catch (const SceneError& e) {
+    for (const char c : std::string(e.what())) {
+      const auto byte = static_cast<unsigned char>(c);
+      EXPECT_FALSE(byte < 0x20 || byte == 0x7F) << "control byte " << int(byte) << " in " << e.what();
+    }
+    EXPECT_EQ(std::string(e.what()).find("\xC2\x9B"), std::string::npos) << "a raw C1 control";
+    EXPECT_EQ(std::string(e.what()).find('\xE9'), std::string::npos) << "a raw non-UTF-8 byte";
+  }
+}
+
+TEST(SceneErrors, UnnamedBodiesAndUnicodeNamesAreAccepted) {
+  const Scene scene = parseScene(
+      sceneWith(kUnnamedBody + "," + kUnnamedBody + "," + bodyNamed("Kugel \u00e4 \u7403") + "," +
+                bodyNamed(std::string(256, 'n'))),
+      "ok.json");
+  ASSERT_EQ(scene.bodies.size(), 4u);
+  EXPECT_EQ(scene.bodies[0].name, "");
+  EXPECT_EQ(scene.bodies[1].name, "");
+  EXPECT_EQ(scene.bodies[2].name, "Kugel \xC3\xA4 \xE7\x90\x83");
+  EXPECT_EQ(scene.bodies[3].name, std::string(256, 'n'));
+}
+
+TEST(SceneErrors, NestingUpToTheLimitIsOnlyAWrongType) {
+  // The top-level object and the gravity array count too: 32 in all, within the limit.
+  try {
+    parseScene(R"({"format": "tumble-scene/1", "world": {"gravity": )" + nestedArrays(30) + "}}",
+               "deep.json");
+    FAIL() << "accepted a nested gravity";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.path(), "world.gravity");
+    EXPECT_EQ(e.reason(), "expected 3 numbers, got 1");
+  }
+}
 
 TEST(SceneErrors, CarryTheirPartsSeparately) {
   try {

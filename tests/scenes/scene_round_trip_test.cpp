@@ -77,7 +77,7 @@ void expectSameWorlds(const Scene& a, const Scene& b, int steps) {
 Scene everythingScene() {
   Scene scene;
   scene.name = "everything";
-  scene.description = "all keys, \"quoted\", with a line\nbreak";
+  scene.description = "all keys, \"quoted\", with a \\ backslash and \u00e9";
   scene.settings.gravity = Vec3(0.1, -9.80665, 1.0 / 3.0);
   scene.settings.substeps = 6;
   scene.settings.iterations = 3;

@@ -5,6 +5,7 @@
 // reads and checks everything into a plain `Scene`, and `buildWorld` turns a Scene into a World
 // only when every body in it was accepted.
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +22,24 @@ namespace tumble {
 
 /// The value of a scene file's "format" key; the only one this version reads.
 inline constexpr std::string_view kSceneFormat = "tumble-scene/1";
+
+// Limits of the format, so that no file, however made, can make reading it take unbounded time or
+// memory (docs/scenes.md#limits). Reading is linear in the file's size.
+
+/// The largest scene file (or text given to parseScene), in bytes: 16 MiB holds the most bodies
+/// with every key given, full-precision numbers and the longest names, as `toJson` writes them.
+inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
+/// The most bodies a scene file may hold. Loading builds a world, and the broadphase takes each
+/// new body in time that grows with the bodies it overlaps: 10,000 bodies piled on one spot load
+/// in about two seconds, ten times as many would take minutes.
+inline constexpr std::size_t kMaxSceneBodies = 10'000;
+/// The deepest a scene file may nest arrays and objects; the format itself needs 6.
+inline constexpr std::size_t kMaxSceneDepth = 32;
+/// The longest name, a scene's or a body's, in bytes of UTF-8; Body::fromDef refuses a longer
+/// body name too.
+inline constexpr std::size_t kMaxSceneNameBytes = 256;
+/// The longest `description`, in bytes of UTF-8.
+inline constexpr std::size_t kMaxSceneDescriptionBytes = 1024;
 
 /// A bad scene: the message reads "SOURCE: PATH: REASON", e.g.
 /// "tower.json: bodies[3].shape.box.half_extents[1] = -1: a size must be greater than zero".
