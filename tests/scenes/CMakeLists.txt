@@ -19,15 +19,13 @@ if(TARGET tumble)
 endif()
 
 # The large scene files of scene_limits_test read in a few seconds; a read that hangs (parsing
-# that is no longer linear, say) is stopped instead of stalling the run. The discovered tests exist only
-# once the file that gtest_discover_tests writes is read, so the timeout goes in a file read after it.
+# that is no longer linear, say) is stopped instead of stalling the run. The discovered tests exist
+# only once ctest reads the list gtest_discover_tests wrote, so the timeout is set by a file that
+# ctest reads after it, from that list (tumble_scene_tests_TESTS).
 set(scene_limits_timeout ${CMAKE_CURRENT_BINARY_DIR}/scene_limits_timeout.cmake)
 file(WRITE ${scene_limits_timeout}
-  "foreach(test SceneLimits.TheMostBodiesAFileMayHoldRead SceneLimits.TheMostBodiesPiledOnOneSpotRead\n"
-  "    SceneLimits.TheLongestSceneToJsonWritesReadsBack SceneLimits.OneBodyMoreIsRefusedByName\n"
-  "    SceneLimits.ManyEmptyBodiesAreRefusedQuickly SceneLimits.AnyOtherLongArrayIsReadInLinearTime\n"
-  "    SceneLimits.ObjectsWithManyKeysAreReadInLinearTime)\n"
-  "  if(TEST \${test})\n"
+  "foreach(test IN LISTS tumble_scene_tests_TESTS)\n"
+  "  if(test MATCHES \"^SceneLimits\\\\.\")\n"
   "    set_tests_properties(\${test} PROPERTIES TIMEOUT 120)\n"
   "  endif()\n"
   "endforeach()\n")
