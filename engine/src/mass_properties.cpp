@@ -20,7 +20,8 @@ void requirePositive(double value, const char* field, const char* what) {
 void requireMassInRange(double mass, const std::string& field, double value) {
   if (mass < kMinMass || mass > kMaxMass) {
     std::ostringstream reason;
-    reason << "gives a mass of " << std::setprecision(17) << mass << " kg, outside the accepted ["
+    reason << "gives a mass of " << std::setprecision(17) << mass << std::setprecision(6)
+           << " kg, outside the accepted ["
            << kMinMass << ", " << kMaxMass << "] kg";
     detail::throwField(field, value, reason.str());
   }
@@ -33,7 +34,7 @@ void requireMomentsInRange(const Vec3& moments, const std::string& field, double
     if (!(moments[i] >= kMinMoment && moments[i] <= kMaxMoment)) {
       std::ostringstream reason;
       reason << "gives a principal moment of " << std::setprecision(17) << moments[i]
-             << " kg m^2 about axis " << i << ", outside the accepted [" << kMinMoment << ", "
+             << std::setprecision(6) << " kg m^2 about axis " << i << ", outside the accepted [" << kMinMoment << ", "
              << kMaxMoment << "] kg m^2";
       detail::throwField(field, value, reason.str());
     }

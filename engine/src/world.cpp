@@ -287,6 +287,7 @@ void World::step(double dt) {
     StepProfile total;
     for (int piece = 0; piece < pieces; ++piece) {
       if (piece > 0) {
+        checkFinite();  // before the colliders take the poses, so the message names the body
         syncColliderPoses();
         collidersMoved = true;
       }

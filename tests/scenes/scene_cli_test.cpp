@@ -381,8 +381,8 @@ TEST_F(SceneCliFiles, SummaryOfAnEnergyBeyondADoubleHasNoNan) {
   // Finite velocities whose energy 1/2 m v^2 overflows a double.
   std::ofstream(scene_) << R"({"format": "tumble-scene/1", "name": "huge",
       "world": {"gravity": [0, 0, 0]},
-      "bodies": [{"name": "a", "shape": {"sphere": {"radius": 1}}, "mass": 1e300,
-                  "linear_velocity": [0, 0, 0], "angular_velocity": [1e200, 0, 0]}]})";
+      "bodies": [{"name": "a", "shape": {"sphere": {"radius": 1}}, "mass": 1e15,
+                  "linear_velocity": [0, 0, 0], "angular_velocity": [1e300, 0, 0]}]})";
   const Result result = runCli("run " + quoted(scene_) + " --steps 0");
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_EQ(result.out.find("nan"), std::string::npos) << result.out;
