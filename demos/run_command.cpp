@@ -150,6 +150,55 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
   if (ids.size() > kListed) std::printf("  ... and %zu more bodies\n", ids.size() - kListed);
 }
 
+// What the world's steps left out (tumble::StepWarnings), told once a kind at the end of the run:
+// a run that missed contacts must say so even when it exits 0.
+class WarningLog {
+public:
+  void update(const World& world, std::int64_t step) {
+    const StepWarnings& w = world.warnings();
+    note(pairs_, w.pairsLimited, step);
+    note(manifolds_, w.manifoldsLimited, step);
+    note(fast_, w.fastBodies > 0, step);
+    if (w.fastBodies > 0 && w.fastestSpeed > fastestSpeed_) {
+      fastestSpeed_ = w.fastestSpeed;
+      fastestName_ = world.body(w.fastestBody).name();
+    }
+  }
+
+  void print() const {
+    if (pairs_.steps > 0) {
+      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
+                   "%zu candidate pairs; some overlapping pairs went unexamined\n",
+                   pairs_.steps, pairs_.first, collision::kMaxCandidatePairs);
+    }
+    if (manifolds_.steps > 0) {
+      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
+                   "%zu contact manifolds; some contacts were left out\n",
+                   manifolds_.steps, manifolds_.first, collision::kMaxManifolds);
+    }
+    if (fast_.steps > 0) {
+      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) had bodies faster than "
+                   "the speculative margin covers, which may pass through thin bodies (fastest: "
+                   "'%s' at %.6g m/s)\n",
+                   fast_.steps, fast_.first, printable(fastestName_).c_str(), fastestSpeed_);
+    }
+  }
+
+private:
+  struct Seen {
+    long long steps = 0;
+    long long first = 0;
+  };
+  static void note(Seen& seen, bool happened, std::int64_t step) {
+    if (!happened) return;
+    if (seen.steps++ == 0) seen.first = static_cast<long long>(step);
+  }
+
+  Seen pairs_, manifolds_, fast_;
+  double fastestSpeed_ = 0.0;
+  std::string fastestName_;
+};
+
 }  // namespace
 
 int runScene(const RunOptions& options) {
@@ -174,6 +223,7 @@ int runScene(const RunOptions& options) {
   const std::string label = scene.name.empty() ? sceneFile.string() : scene.name;
   const Totals start = totals(*world);
   AxisReversals reversals(*world);
+  WarningLog warnings;
   double stepSeconds = 0.0;
   try {
     if (csv) csv->record(*world, 0);
@@ -191,6 +241,7 @@ int runScene(const RunOptions& options) {
       }
       stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       reversals.update(*world);
+      warnings.update(*world, i);
       if (csv && (i % options.every == 0 || i == steps)) csv->record(*world, i);
       progress.update(i);
     }
@@ -202,6 +253,7 @@ int runScene(const RunOptions& options) {
     return 1;
   }
   printSummary(scene, *world, steps, stepSeconds, start, totals(*world), reversals);
+  warnings.print();
   if (snapshot) {
     try {
       snapshot->write(*world, *options.pngFile);

@@ -7,25 +7,35 @@
 namespace tumble {
 namespace {
 
-// The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
-// rate L_i / I_i, and the body-frame momentum turns the opposite way, so world L is untouched.
-void rotateAboutPrincipalAxis(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
-                              int axis, double t) {
-  const double angle = bodyMomentum[axis] / principalInertia[axis] * t;
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
+// The exact flow of c L_i^2 / 2 for `axisRate` c: the body turns about its axis i at c L_i.
+// Quaternion and momentum are updated in place, from one sine and cosine of the half angle.
+void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
+  const double half = 0.5 * t * axisRate * bodyMomentum[axis];
+  const double hs = std::sin(half);
+  const double hc = std::cos(half);
+  const double c = 1.0 - 2.0 * hs * hs;
+  const double s = 2.0 * hs * hc;
   const int j = (axis + 1) % 3;
   const int k = (axis + 2) % 3;
   const double lj = bodyMomentum[j];
   const double lk = bodyMomentum[k];
   bodyMomentum[j] = c * lj + s * lk;
   bodyMomentum[k] = -s * lj + c * lk;
+  // orientation * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
+  double* q = orientation.coeffs().data();  // x, y, z, w
+  const double w = q[3], qa = q[axis], qj = q[j], qk = q[k];
+  q[3] = hc * w - hs * qa;
+  q[axis] = hc * qa + hs * w;
+  q[j] = hc * qj + hs * qk;
+  q[k] = hc * qk - hs * qj;
+}
 
-  const double halfC = std::cos(0.5 * angle);
-  const double halfS = std::sin(0.5 * angle);
-  Vec3 axisVector = Vec3::Zero();
-  axisVector[axis] = halfS;
-  orientation = orientation * Quat(halfC, axisVector.x(), axisVector.y(), axisVector.z());
+
+// The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
+// rate L_i / I_i, and the body-frame momentum turns the opposite way, so world L is untouched.
+void rotateAboutPrincipalAxis(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
+                              int axis, double t) {
+  turnAboutBodyAxis(orientation, bodyMomentum, 1.0 / principalInertia[axis], axis, t);
 }
 
 void strangStep(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia, double h,
@@ -67,29 +77,6 @@ constexpr std::array<double, 7> kOrder8Weights = {
     -0.57386247111608226665638773, 0.29906418130365592384446354,  0.33462491824529818378495798,
     0.31529309239676659663205666,
 };
-
-// The exact flow of c L_i^2 / 2 for `axisRate` c: the body turns about its axis i at c L_i.
-// Quaternion and momentum are updated in place, from one sine and cosine of the half angle.
-void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
-  const double half = 0.5 * t * axisRate * bodyMomentum[axis];
-  const double hs = std::sin(half);
-  const double hc = std::cos(half);
-  const double c = 1.0 - 2.0 * hs * hs;
-  const double s = 2.0 * hs * hc;
-  const int j = (axis + 1) % 3;
-  const int k = (axis + 2) % 3;
-  const double lj = bodyMomentum[j];
-  const double lk = bodyMomentum[k];
-  bodyMomentum[j] = c * lj + s * lk;
-  bodyMomentum[k] = -s * lj + c * lk;
-  // orientation * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
-  double* q = orientation.coeffs().data();  // x, y, z, w
-  const double w = q[3], qa = q[axis], qj = q[j], qk = q[k];
-  q[3] = hc * w - hs * qa;
-  q[axis] = hc * qa + hs * w;
-  q[j] = hc * qj + hs * qk;
-  q[k] = hc * qk - hs * qj;
-}
 
 }  // namespace
 

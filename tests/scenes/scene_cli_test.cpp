@@ -377,6 +377,21 @@ TEST(SceneCli, SummaryHasNoNanAndSaysWhenARelativeChangeIsUndefined) {
   EXPECT_EQ(spinning.out.find("undefined"), std::string::npos) << spinning.out;
 }
 
+TEST_F(SceneCliFiles, ARunThatOutranTheSpeculativeMarginSaysSo) {
+  std::ofstream(scene_) << R"({"format": "tumble-scene/1", "name": "shot",
+      "world": {"gravity": [0, 0, 0]},
+      "bodies": [{"name": "bullet", "shape": {"sphere": {"radius": 0.05}},
+                  "linear_velocity": [500, 0, 0]}]})";
+  const Result result = runCli("run " + quoted(scene_) + " --steps 3");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("warning: 3 steps (the first: step 1)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("'bullet' at 500 m/s"), std::string::npos) << result.err;
+
+  const Result quiet = runCli("run tower --steps 3");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
+
 TEST_F(SceneCliFiles, SummaryOfAnEnergyBeyondADoubleHasNoNan) {
   // Finite velocities whose energy 1/2 m v^2 overflows a double.
   std::ofstream(scene_) << R"({"format": "tumble-scene/1", "name": "huge",
