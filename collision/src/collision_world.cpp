@@ -1,6 +1,7 @@
 #include "tumble/collision/collision_world.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -40,6 +41,10 @@ std::size_t CollisionWorld::colliderCount() const { return m_impl->colliders.siz
 bool CollisionWorld::contains(ColliderId id) const { return m_impl->colliders.contains(id); }
 
 ColliderId CollisionWorld::add(const ColliderDef& def) {
+  // Ids are never reused: past the largest the counter would wrap to 0, then to live ids.
+  if (m_impl->nextId == std::numeric_limits<ColliderId>::max()) {
+    tumble::detail::throwField("collider id", m_impl->nextId, "every collider id has been issued");
+  }
   validate(def.shape, "collider.shape");
   Collider c;
   c.shape = def.shape;

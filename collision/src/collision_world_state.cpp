@@ -147,7 +147,7 @@ CollisionState CollisionWorld::exportState() const {
   return state;
 }
 
-void CollisionWorld::importState(const CollisionState& state) {
+void validate(const CollisionState& state) {
   if (state.nextId == 0) {
     tumble::detail::throwField("next_id", state.nextId, "must be at least 1");
   }
@@ -168,6 +168,10 @@ void CollisionWorld::importState(const CollisionState& state) {
                                [](const ColliderRecord& c, ColliderId key) { return c.id < key; });
     return it != state.colliders.end() && it->id == id ? &it->owner : nullptr;
   });
+}
+
+void CollisionWorld::importState(const CollisionState& state) {
+  validate(state);
 
   // Built aside and swapped in, so that nothing below can leave the world half imported.
   auto fresh = std::make_unique<Impl>();

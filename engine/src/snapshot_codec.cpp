@@ -1,6 +1,10 @@
 #include "snapshot_codec.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,6 +25,12 @@ using collision::Manifold;
 std::uint64_t ownerOf(std::uint32_t index, std::uint32_t generation) {
   return (std::uint64_t{index} << 32) | generation;
 }
+
+// As World::createBody and destroyBody use them: the default id's index is never issued, so a
+// world has fewer slots than that, and a slot whose generation reached the largest value is
+// retired instead of wrapping to the never-issued generation 0 (tumble/body_id.h).
+constexpr std::size_t kMaxSlots = BodyId{}.index;
+constexpr std::uint32_t kRetiredGeneration = std::numeric_limits<std::uint32_t>::max();
 
 // ---- writing ---------------------------------------------------------------------------------
 
@@ -158,7 +168,12 @@ WorldSettings readSettings(ByteReader& in) {
   const bool hasAxes = in.boolean();
   SplittingAxes axes{};
   for (int& axis : axes) axis = in.i32();
-  if (hasAxes) s.splittingAxes = axes;
+  if (hasAxes) {
+    s.splittingAxes = axes;
+  } else if (axes != SplittingAxes{0, 1, 2}) {
+    // What the writer puts in the unused slots: any other bytes there are not a saved world.
+    in.fail("splitting_axes: with none set, the stored axes must be 0, 1, 2");
+  }
   s.contactSolver = readEnum<ContactSolver>(in, 1, "contact_solver");
   s.iterations = in.i32();
   s.relaxIterations = in.i32();
@@ -258,6 +273,36 @@ CollisionState readCollision(ByteReader& in) {
   return state;
 }
 
+void requireZero(const Vec3& v, const char* field, const char* reason) {
+  if (!v.isZero(0.0)) tumble::detail::throwField(field, v.transpose(), std::string(reason) + ": must be 0");
+}
+
+bool sameBits(const Vec3& x, const Vec3& y) {
+  ByteWriter a, b;
+  a.vec3(x);
+  b.vec3(y);
+  return a.bytes() == b.bytes();
+}
+
+// A dynamic body holds either mass properties that passed validate() (given as such) or the ones
+// massPropertiesOf derived from its shape and mass (given a mass or a density), which for tiny or
+// huge shapes may round to moments validate() would refuse. Both are accepted, bit for bit, and
+// nothing else: a restore must take every world createBody can build.
+void requireMassTheEngineCanHold(const collision::Shape& shape, double mass, const Vec3& inertia) {
+  try {
+    validate(MassProperties{mass, inertia}, "mass_properties");
+  } catch (const Error&) {
+    if (!std::isfinite(mass) || mass <= 0.0) throw;
+    for (const MassDistribution distribution : {MassDistribution::Solid, MassDistribution::ThinShell}) {
+      if (distribution == MassDistribution::ThinShell && !std::holds_alternative<collision::Sphere>(shape)) {
+        continue;
+      }
+      if (sameBits(massPropertiesOf(shape, distribution, mass).principalInertia, inertia)) return;
+    }
+    throw;
+  }
+}
+
 bool sameShape(const collision::Shape& x, const collision::Shape& y) {
   ByteWriter a, b;
   writeShape(a, x);
@@ -270,6 +315,119 @@ bool samePose(const Pose& x, const Pose& y) {
   a.pose(x);
   b.pose(y);
   return a.bytes() == b.bytes();
+}
+
+const ColliderRecord* findCollider(const CollisionState& state, collision::ColliderId id) {
+  const auto it = std::lower_bound(state.colliders.begin(), state.colliders.end(), id,
+                                   [](const ColliderRecord& c, collision::ColliderId key) { return c.id < key; });
+  return it != state.colliders.end() && it->id == id ? &*it : nullptr;
+}
+
+std::string indexed(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+
+// Manifolds, candidates and events name bodies by owner handle, and the world indexes its slots
+// with them (destroyBody wakes a manifold's other body before the next step ends the manifold).
+// A handle must name a body this world issued: a slot it has, a generation that slot reached.
+// A collider that still exists belongs to a live body and must agree with it; one that is gone
+// belonged to a body that is gone too.
+struct SlotState {
+  std::uint32_t generation;
+  bool alive;
+};
+
+class ContactReferences {
+public:
+  ContactReferences(const CollisionState& state, const std::vector<SlotState>& slots)
+      : state_(state), slots_(slots) {}
+
+  void check(collision::ColliderId id, std::uint64_t owner, const std::string& field) const {
+    const auto index = static_cast<std::uint32_t>(owner >> 32);
+    const auto generation = static_cast<std::uint32_t>(owner & 0xFFFFFFFFu);
+    if (index >= slots_.size() || generation == 0 || generation > slots_[index].generation) {
+      tumble::detail::throwField(field, describe(owner),
+                                 "names no body this world issued (" + std::to_string(slots_.size()) + " slots)");
+    }
+    const ColliderRecord* collider = findCollider(state_, id);
+    const bool live = slots_[index].alive && slots_[index].generation == generation;
+    if (collider != nullptr ? collider->owner != owner : live) {
+      tumble::detail::throwField(field, describe(owner),
+                                 collider != nullptr
+                                     ? "differs from the owner of collider " + std::to_string(id)
+                                     : "a live body, but collider " + std::to_string(id) + " is gone");
+    }
+  }
+
+  template <typename Pair>
+  void checkPair(const Pair& p, const std::string& field) const {
+    if (p.ownerA == p.ownerB) {
+      tumble::detail::throwField(field + ".owner_b", describe(p.ownerB), "a body never touches itself");
+    }
+    check(p.a, p.ownerA, field + ".owner_a");
+    check(p.b, p.ownerB, field + ".owner_b");
+  }
+
+private:
+  static std::string describe(std::uint64_t owner) {
+    return "{index " + std::to_string(owner >> 32) + ", generation " + std::to_string(owner & 0xFFFFFFFFu) + "}";
+  }
+  const CollisionState& state_;
+  const std::vector<SlotState>& slots_;
+};
+
+using PairKey = std::pair<collision::ColliderId, collision::ColliderId>;
+
+template <typename Pair>
+PairKey keyOf(const Pair& p) {
+  return {p.a, p.b};
+}
+
+bool sameOwners(const Manifold& m, const ContactPair& p) { return m.ownerA == p.ownerA && m.ownerB == p.ownerB; }
+
+// Every update() rebuilds the manifolds from its candidate pairs and reports each manifold as
+// begun or persisting and each vanished one as ended; nothing else changes those lists.
+void checkContactReferences(const CollisionState& state, const std::vector<SlotState>& slots) {
+  const ContactReferences refs(state, slots);
+  const collision::ContactState& contacts = state.contacts;
+  for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
+    refs.checkPair(contacts.manifolds[i], indexed("contacts.manifolds", i));
+  }
+  const std::pair<const std::vector<ContactPair>*, const char*> lists[] = {
+      {&contacts.candidates, "contacts.candidates"},
+      {&contacts.beginEvents, "contacts.begin_events"},
+      {&contacts.persistEvents, "contacts.persist_events"},
+      {&contacts.endEvents, "contacts.end_events"}};
+  for (const auto& [list, name] : lists) {
+    for (std::size_t i = 0; i < list->size(); ++i) refs.checkPair((*list)[i], indexed(name, i));
+  }
+
+  auto find = [](const std::vector<ContactPair>& pairs, const Manifold& m) -> const ContactPair* {
+    const auto it = std::lower_bound(pairs.begin(), pairs.end(), keyOf(m),
+                                     [](const ContactPair& p, const PairKey& key) { return keyOf(p) < key; });
+    return it != pairs.end() && keyOf(*it) == keyOf(m) ? &*it : nullptr;
+  };
+  for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
+    const Manifold& m = contacts.manifolds[i];
+    const std::string field = indexed("contacts.manifolds", i);
+    const ContactPair* candidate = find(contacts.candidates, m);
+    if (candidate == nullptr || !sameOwners(m, *candidate)) {
+      throw Error(field + ": no candidate pair (" + std::to_string(m.a) + ", " + std::to_string(m.b) +
+                  ") with its owners");
+    }
+    const ContactPair* begun = find(contacts.beginEvents, m);
+    const ContactPair* persisting = find(contacts.persistEvents, m);
+    if ((begun == nullptr) == (persisting == nullptr) || !sameOwners(m, begun ? *begun : *persisting)) {
+      throw Error(field + ": must be in exactly one of begin_events and persist_events, with its owners");
+    }
+    if (find(contacts.endEvents, m) != nullptr) {
+      throw Error(field + ": its pair is also in end_events");
+    }
+  }
+  // Each begun or persisting pair has its manifold (and the lists hold each pair once).
+  if (contacts.beginEvents.size() + contacts.persistEvents.size() != contacts.manifolds.size()) {
+    throw Error("contacts: " + std::to_string(contacts.beginEvents.size()) + " begin and " +
+                std::to_string(contacts.persistEvents.size()) + " persist events for " +
+                std::to_string(contacts.manifolds.size()) + " manifolds");
+  }
 }
 
 }  // namespace
@@ -320,9 +478,23 @@ Body SnapshotCodec::readBody(ByteReader& in) {
     requireNonNegative(b.spinningFriction_, "spinning_friction");
     requireNonNegative(b.restingTime_, "resting_time");
     if (type == BodyType::Dynamic) {
-      validate(MassProperties{mass, inertia}, "mass_properties");
-    } else if (mass != 0.0 || inertia != Vec3::Zero()) {
+      requireMassTheEngineCanHold(b.shape_, mass, inertia);
+      return;
+    }
+    // +0 exactly: the body keeps no mass of its own, so a -0 here would not save back as read.
+    if (std::bit_cast<std::uint64_t>(mass) != 0 || !sameBits(inertia, Vec3::Zero())) {
       tumble::detail::throwField("mass", mass, "a static or kinematic body has no mass or inertia: must be 0");
+    }
+    // Forces, resting time and sleep only ever reach dynamic bodies, and nothing moves a static one.
+    requireZero(b.force_, "force", "a static or kinematic body accumulates no force");
+    requireZero(b.torque_, "torque", "a static or kinematic body accumulates no torque");
+    if (b.restingTime_ != 0.0) {
+      tumble::detail::throwField("resting_time", b.restingTime_, "only a dynamic body rests: must be 0");
+    }
+    if (b.asleep_) throw Error("asleep = 1: only a dynamic body sleeps");
+    if (type == BodyType::Static) {
+      requireZero(b.linearVelocity_, "linear_velocity", "a static body never moves");
+      requireZero(b.angularVelocity_, "angular_velocity", "a static body never moves");
     }
   });
 
@@ -394,20 +566,28 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   const std::uint64_t solverPasses = in.u64();
   checked(in, [&] {
     collision::detail::requireNonNegative(time, "time");
-    collision::detail::requireNonNegative(lastSubstep, "last_substep");
+    collision::detail::requireInRange(lastSubstep, 0.0, kMaxTimeStep, "last_substep");
   });
 
   in.section("bodies");
   std::vector<World::Slot> slots(in.count(kMinSlotBytes));
-  std::size_t live = 0;
+  if (slots.size() > kMaxSlots) {
+    in.fail(std::to_string(slots.size()) + " slots: at most " + std::to_string(kMaxSlots));
+  }
+  std::size_t live = 0, reusable = 0;
   for (std::size_t i = 0; i < slots.size(); ++i) {
     World::Slot& slot = slots[i];
     in.section("body " + std::to_string(i));
     slot.generation = in.u32();
     slot.alive = in.boolean();
-    if (!slot.alive) continue;
-    if (slot.generation == 0) in.fail("generation = 0: a live body's generation is at least 1");
+    // A slot exists because a body was created in it, which gave it generation 1 or more.
+    if (slot.generation == 0) in.fail("generation = 0: a slot's generation is at least 1");
+    if (!slot.alive) {
+      if (slot.generation != kRetiredGeneration) ++reusable;
+      continue;
+    }
     slot.body = readBody(in);
+    if (slot.body.asleep_ && !settings.sleeping) in.fail("asleep = 1: sleeping is off in the settings");
     ++live;
   }
   in.section("free slots");
@@ -415,14 +595,16 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   std::vector<bool> listed(slots.size(), false);
   for (std::uint32_t& index : freeSlots) {
     index = in.u32();
-    if (index >= slots.size() || slots[index].alive || listed[index]) {
-      in.fail("index " + std::to_string(index) + ": must name a free slot, each once");
+    if (index >= slots.size() || slots[index].alive || listed[index] ||
+        slots[index].generation == kRetiredGeneration) {
+      in.fail("index " + std::to_string(index) +
+              ": must name a free slot whose generation can still grow, each once");
     }
     listed[index] = true;
   }
-  if (freeSlots.size() != slots.size() - live) {
-    in.fail(std::to_string(freeSlots.size()) + " listed, but " + std::to_string(slots.size() - live) +
-            " slots are free");
+  if (freeSlots.size() != reusable) {
+    in.fail(std::to_string(freeSlots.size()) + " listed, but " + std::to_string(reusable) +
+            " slots are free and reusable");
   }
 
   CollisionState collision = readCollision(in);
@@ -440,20 +622,44 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
     if (!slots[i].alive) continue;
     const Body& b = slots[i].body;
     in.section("body " + std::to_string(i));
-    const auto it = std::lower_bound(collision.colliders.begin(), collision.colliders.end(), b.collider_,
-                                     [](const ColliderRecord& c, collision::ColliderId id) { return c.id < id; });
-    if (it == collision.colliders.end() || it->id != b.collider_) {
-      in.fail("collider = " + std::to_string(b.collider_) + ": no such collider");
-    }
-    const bool matches = it->owner == ownerOf(i, slots[i].generation) && sameShape(it->shape, b.shape_) &&
-                         samePose(it->localPose, b.colliderPose_) &&
-                         it->isStatic == (b.type_ == BodyType::Static) && it->group == b.collisionGroup_ &&
-                         it->mask == b.collisionMask_;
+    const ColliderRecord* c = findCollider(collision, b.collider_);
+    if (c == nullptr) in.fail("collider = " + std::to_string(b.collider_) + ": no such collider");
+    const bool matches = c->owner == ownerOf(i, slots[i].generation) && sameShape(c->shape, b.shape_) &&
+                         samePose(c->localPose, b.colliderPose_) &&
+                         c->isStatic == (b.type_ == BodyType::Static) && c->group == b.collisionGroup_ &&
+                         c->mask == b.collisionMask_;
     if (!matches) {
       in.fail("collider = " + std::to_string(b.collider_) +
               ": its owner, shape, local pose, type or groups differ from the body's");
     }
+    // The world moves a collider whenever it moves its body, the same way each time.
+    checked(in, [&] {
+      if (!samePose(c->worldPose, collision::detail::checkedPose(b.pose(), "pose") * c->localPose)) {
+        throw Error("collider = " + std::to_string(b.collider_) +
+                    ": its world pose is not where the body's pose puts it");
+      }
+    });
   }
+  in.section("");
+  checked(in, [&] {
+    collision::validate(collision);
+    // The world only ever moves the margin within its bounds, and leaves the rest as built.
+    const collision::CollisionSettings& contact = collision.contacts.settings;
+    collision::detail::requireInRange(contact.speculativeMargin, World::kBaseSpeculativeMargin,
+                                      World::kMaxSpeculativeMargin, "contacts.settings.speculative_margin");
+    const collision::CollisionSettings built;
+    if (contact.matchDistance != built.matchDistance) {
+      tumble::detail::throwField("contacts.settings.match_distance", contact.matchDistance,
+                                 "the world never changes it from its default");
+    }
+    if (contact.matchAngle != built.matchAngle) {
+      tumble::detail::throwField("contacts.settings.match_angle", contact.matchAngle,
+                                 "the world never changes it from its default");
+    }
+    std::vector<SlotState> slotStates;
+    for (const World::Slot& slot : slots) slotStates.push_back({slot.generation, slot.alive});
+    checkContactReferences(collision, slotStates);
+  });
 
   // Everything that can fail does so before the world is touched: the collision import checks
   // its part in full and changes nothing when it throws, and what follows cannot throw.

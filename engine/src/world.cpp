@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -83,6 +84,9 @@ BodyId World::bodyOf(std::uint64_t owner) {
 BodyId World::createBody(const BodyDef& def) {
   Body body = Body::fromDef(def);  // throws before the world is touched
   const bool reuse = !freeSlots_.empty();
+  if (!reuse && slots_.size() >= BodyId{}.index) {
+    throw Error("createBody: every body index is in use (the default id's index is never issued)");
+  }
   const std::uint32_t index = reuse ? freeSlots_.back() : static_cast<std::uint32_t>(slots_.size());
   const std::uint32_t generation = (reuse ? slots_[index].generation : 0) + 1;
   const BodyId id{index, generation};
@@ -116,7 +120,9 @@ void World::destroyBody(BodyId id) {
   Slot& slot = slots_[id.index];
   slot.alive = false;
   slot.body = Body{};
-  freeSlots_.push_back(id.index);
+  // A slot that has issued the largest generation is retired: reused, it would wrap to 0, which
+  // is never issued, and then repeat ids that were.
+  if (slot.generation != std::numeric_limits<std::uint32_t>::max()) freeSlots_.push_back(id.index);
   --liveBodies_;
 }
 

@@ -8,7 +8,10 @@ tumble_test_suite(tumble_module_tests
   out_of_range_test.cpp
   narrow_phase_fuzz_test.cpp
   scene_fuzz_test.cpp
+  snapshot_extremes_test.cpp
+  snapshot_fuzz_test.cpp
   snapshot_test.cpp
+  snapshot_validation_test.cpp
   stress_test.cpp
 )
 target_include_directories(tumble_module_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -68,4 +68,10 @@ struct CollisionState {
   ContactState contacts;                ///< manifolds, candidates, events and settings
 };
 
+/// Throws tumble::Error naming the field (e.g. "colliders[2].shape.cone.radius = -1: ...") for
+/// a state that CollisionWorld::importState would refuse: ids out of order or at or past next_id,
+/// a shape or pose out of range, manifolds and pair lists unsorted or naming a collider's owner
+/// wrongly, non-finite or negative contact values.
+void validate(const CollisionState& state);
+
 }  // namespace tumble::collision
