@@ -9,6 +9,7 @@ tumble_test_suite(tumble_module_tests
   narrow_phase_fuzz_test.cpp
   scene_fuzz_test.cpp
   snapshot_extremes_test.cpp
+  snapshot_file_test.cpp
   snapshot_fuzz_test.cpp
   snapshot_test.cpp
   snapshot_validation_test.cpp

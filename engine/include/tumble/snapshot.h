@@ -20,20 +20,30 @@ namespace tumble {
 /// The format version this library writes and the only one it reads.
 inline constexpr std::uint32_t kSnapshotVersion = 1;
 
-/// The world's whole state as bytes.
+/// The largest snapshot, header included, that is written or read (1 GiB): a header promising
+/// more is refused before anything is allocated for it.
+inline constexpr std::uint64_t kMaxSnapshotBytes = std::uint64_t{1} << 30;
+
+/// The world's whole state as bytes. Throws tumble::Error if they would exceed kMaxSnapshotBytes.
 std::vector<std::byte> saveSnapshot(const World& world);
 
-/// Writes the world's state to `file` (through a temporary file beside it, so that a failed write
-/// leaves any older snapshot intact). Throws tumble::Error naming the file if it cannot be written.
+/// Writes the world's state to `file` through a new temporary file beside it (`FILE.partial-`
+/// and 16 hex digits, created exclusively, so no other file is ever overwritten), synced and then
+/// renamed over `file`: a failed save leaves any older snapshot intact and removes the temporary.
+/// `file` must be absent or a regular file; a directory, device, FIFO, socket or symbolic link
+/// there is left alone. Throws tumble::Error naming the file if it cannot be written.
 void saveSnapshot(const World& world, const std::filesystem::path& file);
 
 /// Replaces everything in `world` with the state in `bytes`. The bytes are checked in full first:
-/// bad magic, another version, truncation (with the byte offset), a checksum mismatch or a field
-/// out of range (e.g. "body 3: mass_properties.mass = -1: ...") throws tumble::Error and leaves
-/// `world` unchanged.
+/// bad magic, another version, truncation (with the byte offset), a checksum mismatch, a field
+/// out of range (e.g. "body 3: mass_properties.mass = -1: ...") or a state the world could not
+/// have reached (an index, owner, generation or count that disagrees with the rest) throws
+/// tumble::Error and leaves `world` unchanged. Every snapshot a world saved restores.
 void restoreSnapshot(World& world, std::span<const std::byte> bytes);
 
-/// As above, reading `file`; the message names the file, and an unreadable file is an error too.
+/// As above, reading `file`; the message names the file. Only a regular file is read (a symbolic
+/// link is followed to one); a directory, device, FIFO or socket is refused without being read,
+/// and no more than the header's declared length (at most kMaxSnapshotBytes) is read.
 void restoreSnapshot(World& world, const std::filesystem::path& file);
 
 }  // namespace tumble
