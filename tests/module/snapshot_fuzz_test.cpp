@@ -358,14 +358,12 @@ struct Locator {
   template <typename T, typename F>
   void list(std::vector<T>& items, F&& element) {
     at(4, "count");
-    static int lists = 0;
     const std::string name = "list" + std::to_string(path.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       path.push_back(name + "[" + std::to_string(i) + "]");
       element(items[i]);
       path.pop_back();
     }
-    (void)lists;
   }
 };
 

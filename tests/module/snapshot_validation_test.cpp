@@ -103,7 +103,7 @@ protected:
 TEST_F(ModuleSnapshotValidation, TheSourceHoldsAPendingManifold) {
   std::size_t at = 0;
   const model::Manifold& m = pendingManifold(decoded, &at);
-  EXPECT_EQ(model::ownerIndex(m.ownerA) == src.gone.index || model::ownerIndex(m.ownerB) == src.gone.index, true);
+  EXPECT_TRUE(model::ownerIndex(m.ownerA) == src.gone.index || model::ownerIndex(m.ownerB) == src.gone.index);
   EXPECT_EQ(model::encode(decoded), original);
   // As saved, it restores, and destroying the floor (which wakes what shared a manifold with it)
   // works on the restored world.
