@@ -614,9 +614,11 @@ void World::checkFinite() const {
     else if (!b.angularVelocity_.allFinite()) what = "a non-finite angular velocity";
     else if (!b.position_.allFinite()) what = "a non-finite position";
     else if (b.position_.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-      // A finite state that merely left the world (a body falling forever) is no overflow.
       what = "a position beyond the world's bounds (1e7 m on an axis)";
-      cause = "it left the world: destroy it, or give it something to land on";
+      // A body that crossed the edge from near it (one falling forever) merely left the world;
+      // one that crossed the whole world in a step was thrown by something too large.
+      const double moved = (b.position_ - savedMotion_[i].position).cwiseAbs().maxCoeff();
+      if (moved < kMaxCoordinate) cause = "it left the world: destroy it, or give it something to land on";
     } else if (!b.orientation_.coeffs().allFinite()) what = "a non-finite orientation";
     if (what) {
       std::ostringstream message;

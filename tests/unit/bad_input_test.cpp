@@ -170,10 +170,13 @@ TEST_F(BadInput, UnknownOrDestroyedBodyId) {
 
 TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
   // Finite inputs can still overflow: a huge but finite velocity and force sum to infinity.
-  world.applyLinearImpulse(crate, Vec3(1.7e308, 0.0, 0.0));
+  world.applyLinearImpulse(crate, Vec3(1.79e308, 0.0, 0.0));
   world.addForce(crate, Vec3(1.7e308, 0.0, 0.0));
   before = fingerprint(world);
-  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "non-finite", "linear velocity"});
+  expectRejected([&] { world.step(1.0 / 60.0); }, {"crate", "non-finite", "linear velocity"});
+  // A finite velocity that carries the body out of the world in one step is blamed as a speed,
+  // not as leaving: it did not wander off, it was thrown.
+  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "beyond the world's bounds", "too large"});
   // The refused step kept the force; dropping it lets the world go on.
   world.clearForces(crate);
   world.setLinearVelocity(crate, Vec3::Zero());
