@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -11,6 +12,9 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
+// The share of maxPushVelocity an overlap may still push out through the real velocities (see
+// splitDepth()).
+constexpr double kShallowPushShare = 0.125;
 
 // Mixing rules: friction as the geometric mean (a frictionless surface makes any pair slide),
 // restitution as the maximum (a rubber ball bounces on concrete).
@@ -94,6 +98,10 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   staticSoftness_ = makeSoftness(std::min(2.0 * settings.contactHertz,
                                           2.0 * kMaxHertzPerSubstepRate / h),
                                  settings.contactDampingRatio, h);
+  const double splitContact = splitDepth(contactSoftness_, h);
+  const double splitStatic = splitDepth(staticSoftness_, h);
+  bodies_ = bodies;
+  push_.assign(bodies.size(), Push{});
   constraints_.clear();
   constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
@@ -124,6 +132,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
     c.pointCount = m.pointCount;
     c.softness = (a->isDynamic() && b->isDynamic()) ? &contactSoftness_ : &staticSoftness_;
+    c.splitDepth = c.softness == &contactSoftness_ ? splitContact : splitStatic;
+    c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
+    c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
     for (std::size_t i = 0; i < m.pointCount; ++i) {
       const collision::ContactPoint& cp = m.points[i];
       Point& p = c.points[i];
@@ -132,6 +143,8 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.separation = -cp.depth;
       p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
       p.normalImpulse = cp.normalImpulse;
+      push_[c.slotA].reach = std::max(push_[c.slotA].reach, p.leverA.norm());
+      push_[c.slotB].reach = std::max(push_[c.slotB].reach, p.leverB.norm());
       p.tangentImpulse[0] = cp.tangentImpulse[0];
       p.tangentImpulse[1] = cp.tangentImpulse[1];
       const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
@@ -399,7 +412,13 @@ ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, dou
     // Speculative: the bodies may close the gap this substep, but not more.
     return {separation * inverseH, 1.0, 0.0};
   }
-  if (!useBias) return {0.0, 1.0, 0.0};
+  // A deep overlap is the split impulse's (solvePush): here it is only kept from closing.
+  if (!useBias || -separation > c.splitDepth) return {0.0, 1.0, 0.0};
+  return pushTarget(c, separation, inverseH);
+}
+
+ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Constraint& c, double separation,
+                                                     double inverseH) const {
   if (settings_.contactSolver == tumble::ContactSolver::SoftStep) {
     const Softness& soft = *c.softness;
     return {std::max(soft.biasRate * separation, -settings_.maxPushVelocity), soft.massScale,
@@ -408,6 +427,98 @@ ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, dou
   const double bias =
       -settings_.baumgarte * inverseH * std::max(-separation - settings_.linearSlop, 0.0);
   return {std::max(bias, -settings_.maxPushVelocity), 1.0, 0.0};
+}
+
+// Every contact's push is bounded by maxPushVelocity, but through a pile of overlapping bodies
+// the pushes add up, and in the real velocities they stay (the relax pass does not converge in a
+// dense pile): ten coincident boxes left at 7.5 m/s, a hundred at 65. Overlaps deeper than the
+// split depth are therefore pushed out by a split impulse: a push velocity per body that moves
+// positions for one substep and is then dropped, and that is bounded per body, whatever the
+// number of overlaps. Shallower overlaps, resting contact among them, keep the velocity rows'
+// push, which is at most kShallowPushShare maxPushVelocity per contact there: the split depth is
+// where the target reaches it. A soft contact resting under load is compressed W / (m omega^2),
+// millimetres (docs/solver.md), well within it.
+double ImpulseSolver::splitDepth(const Softness& softness, double h) const {
+  const double shallowPush = kShallowPushShare * settings_.maxPushVelocity;
+  if (settings_.contactSolver == tumble::ContactSolver::SoftStep) {
+    return softness.biasRate > 0.0 ? shallowPush / softness.biasRate
+                                   : std::numeric_limits<double>::infinity();
+  }
+  return settings_.baumgarte > 0.0 ? settings_.linearSlop + shallowPush * h / settings_.baumgarte
+                                   : std::numeric_limits<double>::infinity();
+}
+
+double ImpulseSolver::pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const {
+  const Push& a = push_[c.slotA];
+  const Push& b = push_[c.slotB];
+  return direction.dot(b.linear - a.linear) + row.crossB.dot(b.angular) - row.crossA.dot(a.angular);
+}
+
+void ImpulseSolver::applyPushImpulse(const Constraint& c, const Vec3& direction, const Row& row,
+                                     double impulse) {
+  if (c.a->isDynamic()) {
+    Push& a = push_[c.slotA];
+    a.linear -= (c.a->inverseMass() * impulse) * direction;
+    a.angular -= impulse * row.angularA;
+  }
+  if (c.b->isDynamic()) {
+    Push& b = push_[c.slotB];
+    b.linear += (c.b->inverseMass() * impulse) * direction;
+    b.angular += impulse * row.angularB;
+  }
+}
+
+void ImpulseSolver::solvePush(double h, bool firstPass) {
+  const double inverseH = 1.0 / h;
+  if (firstPass) {
+    for (Push& p : push_) p.linear = p.angular = Vec3::Zero();
+    for (Constraint& c : constraints_) {
+      for (std::size_t i = 0; i < c.pointCount; ++i) c.points[i].pushImpulse = 0.0;
+    }
+    anyDeep_ = false;
+  }
+  // The same orders as the velocity pass just made, which has already moved the counter on.
+  const std::size_t count = constraints_.size();
+  for (std::size_t n = 0; n < count; ++n) {
+    Constraint& c = constraints_[(pass_ & 2) ? count - 1 - n : n];
+    const Motion motion = motionSincePrepare(c);
+    for (std::size_t k = 0; k < c.pointCount; ++k) {
+      const std::size_t i = (pass_ & 1) ? c.pointCount - 1 - k : k;
+      Point& p = c.points[i];
+      const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+      if (-separation <= c.splitDepth) continue;
+      anyDeep_ = true;
+      // The velocity rows hold the real velocities off closing, so the push is a position
+      // correction only: no leak of the accumulated impulse, which lives one substep.
+      const NormalTarget target = pushTarget(c, separation, inverseH);
+      const double vn = pushRowVelocity(c, c.normal, p.rows[0]);
+      const double accumulated =
+          std::max(p.pushImpulse - p.normalMass * target.massScale * (vn + target.bias), 0.0);
+      applyPushImpulse(c, c.normal, p.rows[0], accumulated - p.pushImpulse);
+      p.pushImpulse = accumulated;
+    }
+  }
+}
+
+void ImpulseSolver::applyPush(double h) {
+  if (!anyDeep_) return;
+  const double limit = settings_.maxPushVelocity;
+  for (std::size_t slot = 0; slot < push_.size(); ++slot) {
+    Push& push = push_[slot];
+    if (push.linear.isZero(0.0) && push.angular.isZero(0.0)) continue;
+    // Each body's own bound, after the sweeps: the sum of many contacts' pushes cannot pass it.
+    const double speed = push.linear.norm();
+    if (speed > limit) push.linear *= limit / speed;
+    const double surfaceSpeed = push.angular.norm() * push.reach;
+    if (surfaceSpeed > limit) push.angular *= limit / surfaceSpeed;
+    Body& body = *bodies_[slot];
+    body.position_ += h * push.linear;
+    if (!push.angular.isZero(0.0)) {
+      body.orientation_ =
+          integrateOrientation(body.orientation_, push.angular, h, settings_.rotationUpdate);
+      body.refreshWorldInertia();
+    }
+  }
 }
 
 void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {

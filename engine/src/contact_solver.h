@@ -46,6 +46,14 @@ public:
   /// One pass over every constraint. With `useBias`, penetration is pushed out (soft step:
   /// softly, at most maxPushVelocity; sequential impulse: Baumgarte beyond the slop).
   void solve(double h, bool useBias);
+  /// One pass of the split impulse: the points overlapping deeper than their split depth are
+  /// pushed apart through per-body push velocities, not through the real ones. The first pass of
+  /// a substep starts the push velocities from zero.
+  void solvePush(double h, bool firstPass);
+  /// Bounds every body's push velocity by maxPushVelocity (its linear part, and its angular part
+  /// at the farthest contact point), then moves the bodies by it over h. Call it after the
+  /// world has integrated positions; the push velocities are then spent.
+  void applyPush(double h);
   /// Writes the impulses back into the manifolds, and moves the sweep order on for the next step.
   void storeImpulses();
   std::size_t pointCount() const { return points_; }
@@ -60,6 +68,7 @@ private:
     double normalMass = 0.0;
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
+    double pushImpulse = 0.0;  // N s, of the split impulse, this substep only
     // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
     // approaching): the sequential impulse variant's restitution target.
     double approachSpeed = 0.0;
@@ -81,6 +90,9 @@ private:
     std::array<Point, collision::kMaxManifoldPoints> points;
     std::size_t pointCount;
     const Softness* softness;
+    // m: overlaps deeper than this are pushed out by the split impulse (see splitDepth()).
+    double splitDepth;
+    std::uint32_t slotA, slotB;  // the bodies' slots, indexing push_
     Vec3 centreLeverA, centreLeverB;  // m, world, from each centre of mass to the points' centroid
     double centreMass;                // effective mass of a push at the centroid
     Vec3 startA, startB;              // m, centres of mass at prepare
@@ -104,6 +116,11 @@ private:
     double bias, massScale, impulseScale;
   };
   NormalTarget normalTarget(const Constraint& c, double separation, double inverseH, bool useBias) const;
+  /// The push-out target at `separation` (m, negative): soft, or Baumgarte beyond the slop, at
+  /// most maxPushVelocity. The velocity rows use it for shallow overlaps, the split impulse for
+  /// deep ones.
+  NormalTarget pushTarget(const Constraint& c, double separation, double inverseH) const;
+  double splitDepth(const Softness& softness, double h) const;
   /// How far each body moved and turned since prepare (turn as a small rotation vector).
   struct Motion {
     Vec3 shiftA, turnA, shiftB, turnB;
@@ -117,7 +134,19 @@ private:
   static double currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
                                   const Vec3& leverB, double separationAtPrepare);
 
+  /// A body's push velocity (m/s and rad/s, world), and how far its contact points lie from its
+  /// centre of mass (m), which turns the angular part into a speed at the surface.
+  struct Push {
+    Vec3 linear = Vec3::Zero(), angular = Vec3::Zero();
+    double reach = 0.0;
+  };
+  void applyPushImpulse(const Constraint& c, const Vec3& direction, const Row& row, double impulse);
+  double pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const;
+
   std::vector<Constraint> constraints_;
+  std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
+  std::vector<Push> push_;         // by slot
+  bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
   std::size_t points_ = 0;
   std::uint64_t pass_ = 0;
   WorldSettings settings_;

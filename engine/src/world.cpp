@@ -454,9 +454,11 @@ void World::solveStep(double dt) {
     if (anyContacts) {
       solver.warmStart();
       for (int k = 0; k < settings_.iterations; ++k) solver.solve(h, true);
+      for (int k = 0; k < settings_.iterations; ++k) solver.solvePush(h, k == 0);
     }
     profile.solve += millisecondsSince(mark);
     integratePositions(h);
+    if (anyContacts) solver.applyPush(h);
     profile.integrate += millisecondsSince(mark);
     if (anyContacts && soft) {
       solver.resolveImpacts(h);
