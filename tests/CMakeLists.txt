@@ -34,6 +34,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/step_limits_test.cpp
   dynamics/friction_cone_test.cpp
   dynamics/elastic_chain_test.cpp
+  dynamics/pile_rest_test.cpp
 )
 add_subdirectory(collision)
 add_subdirectory(scenes)

@@ -84,6 +84,7 @@ Softness makeSoftness(double hertz, double dampingRatio, double h) {
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                             const WorldSettings& settings, double h) {
   settings_ = settings;
+  passAtPrepare_ = pass_;
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
   // stays below about 0.9 (measured: a 55-cube pyramid holds at omega h = 0.79 and 0.92 and
   // collapses at 1.05 and 1.18), so the spring may be at most an eighth of the substep rate.
@@ -341,17 +342,25 @@ void ImpulseSolver::solve(double h, bool useBias) {
   const bool soft = settings_.contactSolver == tumble::ContactSolver::SoftStep;
   const double inverseH = 1.0 / h;
   ++pass_;
+  // The orders depend on the pass's place in its step only, so that every step of a resting pile
+  // is solved alike and can reach a fixed point. Orders that moved on from step to step kept it
+  // cycling between their four slightly different answers, micrometres and millijoules apart, for
+  // ever. Within a step the biased passes (odd) and the relaxing ones (even) each go through all
+  // four combinations of point and constraint order.
+  const std::uint64_t passInStep = pass_ - passAtPrepare_;
+  const bool backwardsPoints = ((passInStep >> 1) ^ passInStep) & 1;
+  const bool backwardsConstraints = (passInStep >> 2) & 1;
   const std::size_t count = constraints_.size();
   for (std::size_t n = 0; n < count; ++n) {
     // Sweeping the constraints forwards and backwards in turn (symmetric Gauss-Seidel) spreads
     // a correction through a stack in both directions instead of favouring the first pair.
-    Constraint& c = constraints_[(pass_ & 2) ? count - 1 - n : n];
+    Constraint& c = constraints_[backwardsConstraints ? count - 1 - n : n];
     if (c.pointCount > 1) solveCentre(c, h, useBias);
     const Motion motion = motionSincePrepare(c);
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       // Alternating the order from pass to pass keeps Gauss-Seidel from favouring one corner,
       // which would slowly twist and walk a stack sideways.
-      const std::size_t i = (pass_ & 1) ? c.pointCount - 1 - k : k;
+      const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
       const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
       auto [bias, massScale, impulseScale] = normalTarget(c, separation, inverseH, useBias);
@@ -437,10 +446,6 @@ void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
 }
 
 void ImpulseSolver::storeImpulses() {
-  // A step makes an even number of passes (a biased one and a relaxing one per substep), so
-  // without this every step would sweep in the same orders as the one before, the biased passes
-  // always taking the points backwards; one more moves the next step on through all four.
-  ++pass_;
   for (Constraint& c : constraints_) {
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       collision::ContactPoint& cp = c.manifold->points[i];

@@ -120,6 +120,7 @@ private:
   std::vector<Constraint> constraints_;
   std::size_t points_ = 0;
   std::uint64_t pass_ = 0;
+  std::uint64_t passAtPrepare_ = 0;
   WorldSettings settings_;
   Softness contactSoftness_;
   Softness staticSoftness_;  // against static and kinematic bodies: twice as stiff

@@ -1,0 +1,101 @@
+// Seeded random piles of spheres, boxes and cones poured into an open bin: once settled, no step
+// may feed energy back into the pile, and with sleeping on the whole pile must come to rest.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "tumble/world.h"
+
+namespace tumble {
+namespace {
+
+constexpr double kDt = 1.0 / 60.0;
+constexpr int kBodies = 100;
+constexpr double kResistance = 0.003;  // m of rolling resistance and spinning friction
+
+void addWall(World& world, const Vec3& halfExtents, const Vec3& position) {
+  BodyDef def;
+  def.type = BodyType::Static;
+  def.shape = collision::Box{halfExtents};
+  def.position = position;
+  world.createBody(def);
+}
+
+// A 4 m square bin, open at the top, and bodies of 0.12 to 0.22 m, 200 to 1000 kg/m^3 and
+// friction 0.4 to 0.8 dropped into it in six layers, from a fixed linear congruential sequence.
+std::vector<BodyId> pourPile(World& world, unsigned seed) {
+  const double halfWidth = 2.0, height = 3.0, wall = 0.25;
+  addWall(world, Vec3(halfWidth + 2 * wall, wall, halfWidth + 2 * wall), Vec3(0.0, -wall, 0.0));
+  for (const double side : {-1.0, 1.0}) {
+    addWall(world, Vec3(wall, height / 2, halfWidth + 2 * wall), Vec3(side * (halfWidth + wall), height / 2, 0.0));
+    addWall(world, Vec3(halfWidth, height / 2, wall), Vec3(0.0, height / 2, side * (halfWidth + wall)));
+  }
+  auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<double>(seed >> 8) / static_cast<double>(1u << 24);
+  };
+  std::vector<BodyId> ids;
+  for (int i = 0; i < kBodies; ++i) {
+    BodyDef def;
+    const double size = 0.12 + 0.1 * uniform();
+    switch (static_cast<int>(3 * uniform())) {
+      case 0: def.shape = collision::Sphere{size}; break;
+      case 1: def.shape = collision::Box{Vec3(size, size * (0.6 + 0.8 * uniform()), size)}; break;
+      default: def.shape = collision::Cone{size, 2.0 * size}; break;
+    }
+    def.position = Vec3(-1.5 + 0.5 * (i % 6) + 0.05 * uniform(), 0.4 + 0.6 * (i / 36) + 0.1 * uniform(),
+                        -1.5 + 0.5 * ((i / 6) % 6) + 0.05 * uniform());
+    const Vec3 axis = Vec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5).normalized();
+    def.orientation = Quat(Eigen::AngleAxisd(6.28 * uniform(), axis));
+    def.linearVelocity = Vec3(uniform() - 0.5, 0.0, uniform() - 0.5);
+    def.density = 200.0 + 800.0 * uniform();
+    def.restitution = 0.0;
+    def.friction = 0.4 + 0.4 * uniform();
+    def.rollingResistance = kResistance;
+    def.spinningFriction = kResistance;
+    def.name = "body-" + std::to_string(i);
+    ids.push_back(world.createBody(def));
+  }
+  return ids;
+}
+
+double totalEnergy(const World& world, const std::vector<BodyId>& ids) {
+  double energy = world.kineticEnergy();
+  for (const BodyId id : ids) energy -= world.body(id).mass() * world.settings().gravity.dot(world.body(id).position());
+  return energy;
+}
+
+class PileRest : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(PileRest, NoStepOfTheSettledPileRaisesItsEnergy) {
+  World world{WorldSettings{}};
+  const std::vector<BodyId> ids = pourPile(world, GetParam());
+  double previous = totalEnergy(world, ids), largestGain = 0.0;
+  for (int step = 1; step <= 30 * 60; ++step) {
+    world.step(kDt);
+    const double energy = totalEnergy(world, ids);
+    if (step > 20 * 60) largestGain = std::max(largestGain, energy - previous);
+    previous = energy;
+  }
+  // Measured 0 on all three seeds; a solve whose sweep order moved on every step kept the pile
+  // cycling and gained up to 3e-4 J per body in a step.
+  EXPECT_LE(largestGain, 1e-6 * kBodies);
+  EXPECT_LT(world.kineticEnergy(), 1e-3);
+}
+
+TEST_P(PileRest, WithSleepingEveryBodyIsAsleepWithinTenSeconds) {
+  WorldSettings settings;
+  settings.sleeping = true;
+  World world(settings);
+  const std::vector<BodyId> ids = pourPile(world, GetParam());
+  for (int step = 1; step <= 10 * 60; ++step) world.step(kDt);
+  for (const BodyId id : ids) EXPECT_TRUE(world.body(id).isAsleep()) << world.body(id).name();
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PileRest, ::testing::Values(1u, 2u, 3u));
+
+}  // namespace
+}  // namespace tumble
