@@ -149,6 +149,7 @@ private:
   bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
   std::size_t points_ = 0;
   std::uint64_t pass_ = 0;
+  std::uint64_t passAtPrepare_ = 0;
   WorldSettings settings_;
   Softness contactSoftness_;
   Softness staticSoftness_;  // against static and kinematic bodies: twice as stiff
