@@ -174,11 +174,12 @@ TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
   world.addForce(crate, Vec3(1.7e308, 0.0, 0.0));
   before = fingerprint(world);
   expectRejected([&] { world.step(1.0 / 60.0); }, {"crate", "non-finite", "linear velocity"});
-  // A finite velocity that carries the body out of the world in one step is blamed as a speed,
-  // not as leaving: it did not wander off, it was thrown.
-  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "beyond the world's bounds", "too large"});
-  // The refused step kept the force; dropping it lets the world go on.
+  // Without the force the velocity stays finite but carries the body out of the world in one
+  // step: that is blamed as a speed, not as leaving, since it did not wander off but was thrown.
   world.clearForces(crate);
+  before = fingerprint(world);
+  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "beyond the world's bounds", "too large"});
+  // The refused steps kept everything as it was; a sane velocity lets the world go on.
   world.setLinearVelocity(crate, Vec3::Zero());
   EXPECT_NO_THROW(world.step(1.0 / 60.0));
   EXPECT_TRUE(world.body(crate).linearVelocity().allFinite());
