@@ -91,6 +91,7 @@ add_executable(tumble-viewer
   viewer/viewer_options.cpp
   command_args.cpp
   scene_catalog.cpp
+  terminal_text.cpp
 )
 target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_options)
 target_compile_definitions(tumble-viewer PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -18,31 +17,16 @@ namespace {
 constexpr std::int64_t kMaxSteps = 1'000'000'000;
 
 // Every option takes a value; `value` is what the usage calls it.
-struct Flag {
-  std::string_view name, value;
-};
-constexpr std::array<Flag, 10> kFlags = {{{"--steps", "N"},
-                                          {"--seconds", "T"},
-                                          {"--dt", "DT"},
-                                          {"--csv", "FILE"},
-                                          {"--every", "K"},
-                                          {"--png", "FILE"},
-                                          {"--integrator", "NAME"},
-                                          {"--solver", "NAME"},
-                                          {"--substeps", "N"},
-                                          {"--iterations", "N"}}};
-
-bool knownFlag(std::string_view arg) {
-  return std::any_of(kFlags.begin(), kFlags.end(), [&](const Flag& f) { return f.name == arg; });
-}
-
-std::string flagList() {
-  std::string list;
-  for (const Flag& f : kFlags) {
-    list += (list.empty() ? "" : ", ") + std::string(f.name) + " " + std::string(f.value);
-  }
-  return list;
-}
+constexpr std::array<OptionSpec, 10> kOptions = {{{"--steps", "N"},
+                                                  {"--seconds", "T"},
+                                                  {"--dt", "DT"},
+                                                  {"--csv", "FILE"},
+                                                  {"--every", "K"},
+                                                  {"--png", "FILE"},
+                                                  {"--integrator", "NAME"},
+                                                  {"--solver", "NAME"},
+                                                  {"--substeps", "N"},
+                                                  {"--iterations", "N"}}};
 
 // Six significant digits: what a person typed reads back as typed ("1e-300", "0.01").
 std::string brief(double value) {
@@ -70,20 +54,11 @@ Enum named(const std::string& flag, const std::string& text,
 RunOptions parseRunOptions(const std::vector<std::string>& args) {
   RunOptions options;
   bool haveScene = false;
-  std::map<std::string, std::string> given;  // flag -> its value, to refuse a second one
+  OptionReader reader("tumble run", kOptions);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (takeScene(arg, options.scene, haveScene)) continue;
-    if (!knownFlag(arg)) throw Error(arg + ": unknown option; tumble run takes " + flagList());
-    // A flag where the value should be means the value was left out, not that it is "--seconds".
-    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
-      throw Error(arg + ": needs a value" +
-                  (i + 1 < args.size() ? " (got the option " + args[i + 1] + " instead)" : ""));
-    }
-    const std::string& value = args[++i];
-    if (const auto [earlier, fresh] = given.emplace(arg, value); !fresh) {
-      throw Error(arg + ": given twice (" + earlier->second + ", then " + value + "); give it once");
-    }
+    const std::string value = reader.read(args, i);
     if (arg == "--steps") options.steps = wholeNumber(arg, value, 0, kMaxSteps);
     else if (arg == "--seconds") options.seconds = positiveNumber(arg, value);
     else if (arg == "--csv") options.csvFile = value;

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <unordered_map>
 #include <variant>
@@ -286,8 +287,9 @@ void FclBroadphase::update() {
 bool FclBroadphase::collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept,
                                  std::size_t limit,
                                  std::vector<std::pair<ColliderId, ColliderId>>& out) const {
-  PairCollector collector{&accept, &out, out.size() + limit};
   if (limit == 0) return true;
+  const std::size_t room = std::numeric_limits<std::size_t>::max() - out.size();
+  PairCollector collector{&accept, &out, limit < room ? out.size() + limit : std::size_t(-1)};
   m_impl->manager.collide(&collector, collectPair);
   return collector.stopped;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../terminal_text.h"
 #include "palette.h"
 #include "tumble/world.h"
 
@@ -24,7 +25,8 @@ void reportClick(const World& world, const ScriptedClick& click, const std::opti
   } else {
     const Body& body = world.body(push->body);
     std::printf(" body=%s point=%s centre=%s direction=%s force=%s omega_before=%s omega_after=%s\n",
-                body.name().c_str(), triple(push->point).c_str(), triple(push->centre).c_str(),
+                demos::printable(body.name()).c_str(), triple(push->point).c_str(),
+                triple(push->centre).c_str(),
                 triple(push->direction).c_str(), triple(push->force).c_str(),
                 triple(push->omegaBefore).c_str(), triple(body.angularVelocity()).c_str());
   }
@@ -37,7 +39,8 @@ void reportBodies(const World& world, const OrbitCamera& camera, int width, int 
     const Body& body = world.body(ids[i]);
     const auto pixel = camera.project(body.position(), width, height);
     const Eigen::Vector3f c = bodyColour(body, i) * 255.0f;
-    std::printf("body index=%zu name=%s centre=%s", i, body.name().c_str(), triple(body.position()).c_str());
+    std::printf("body index=%zu name=%s centre=%s", i, demos::printable(body.name()).c_str(),
+                triple(body.position()).c_str());
     if (pixel) std::printf(" pixel=%.1f,%.1f", pixel->x(), pixel->y());
     else std::printf(" pixel=none");
     std::printf(" colour=%d,%d,%d\n", int(std::lround(c.x())), int(std::lround(c.y())),

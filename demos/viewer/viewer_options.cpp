@@ -1,6 +1,7 @@
 #include "viewer_options.h"
 
 #include <algorithm>
+#include <array>
 
 #include "../command_args.h"
 #include "tumble/error.h"
@@ -19,6 +20,14 @@ const char* const kViewerUsage =
 namespace {
 
 using demos::badValue;
+
+constexpr std::array<demos::OptionSpec, 7> kOptions = {{{"--width", "W"},
+                                                        {"--height", "H"},
+                                                        {"--no-panel", ""},
+                                                        {"--draw", "LIST"},
+                                                        {"--frames", "N"},
+                                                        {"--screenshot", "FILE.png"},
+                                                        {"--click", "X,Y@FRAME", true}}};
 
 // The viewer's sizes and counts are ints; bounds within int's range keep the narrowing exact.
 int wholeNumber(const std::string& flag, std::string_view text, int low, int high) {
@@ -66,22 +75,18 @@ DebugToggles parseOverlays(const std::string& flag, const std::string& text) {
 ViewerOptions parseViewerOptions(const std::vector<std::string>& args) {
   ViewerOptions options;
   bool haveScene = false;
+  demos::OptionReader reader("tumble-viewer", kOptions);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (demos::takeScene(arg, options.scene, haveScene)) continue;
-    if (arg == "--no-panel") {
-      options.panel = false;
-      continue;
-    }
-    if (i + 1 >= args.size()) throw Error(arg + ": needs a value");
-    const std::string& value = args[++i];
-    if (arg == "--width") options.width = wholeNumber(arg, value, 64, 8192);
+    const std::string value = reader.read(args, i);
+    if (arg == "--no-panel") options.panel = false;
+    else if (arg == "--width") options.width = wholeNumber(arg, value, 64, 8192);
     else if (arg == "--height") options.height = wholeNumber(arg, value, 64, 8192);
     else if (arg == "--frames") options.frames = wholeNumber(arg, value, 1, 1'000'000'000);
     else if (arg == "--screenshot") options.screenshot = value;
     else if (arg == "--click") options.clicks.push_back(parseClick(arg, value));
     else if (arg == "--draw") options.draw = parseOverlays(arg, value);
-    else throw Error(arg + ": unknown option");
   }
   if (!options.frames && (options.screenshot || !options.clicks.empty())) {
     throw Error("--screenshot, --click: need --frames N (they belong to a scripted run)");

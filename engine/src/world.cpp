@@ -342,7 +342,7 @@ void World::updateContacts() { collision_.update(); }
 // Contacts must be found before the surfaces meet, or a fast body passes through a thin one in a
 // single step: the margin covers how far any point of any body can travel in this step.
 void World::reachSpeculativeMargin(double dt) {
-  // Capped: past it (120 m/s at 60 Hz) the margin would pull every pair of a scene into the
+  // Capped: past it (95 m/s at 60 Hz) the margin would pull every pair of a scene into the
   // narrowphase, and a body that fast needs continuous collision instead. Such bodies are
   // counted, so that a missed contact is reported rather than silent.
   const double coveredSpeed = (kMaxSpeculativeMargin - kBaseSpeculativeMargin) / (1.25 * dt);

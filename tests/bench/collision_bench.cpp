@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -162,7 +163,7 @@ void broadphasePairs(benchmark::State& state) {
   const std::function<bool(ColliderId, ColliderId)> accept = [](ColliderId, ColliderId) { return true; };
   for (auto _ : state) {
     pairs.clear();
-    broadphase.collectPairs(accept, pairs);
+    broadphase.collectPairs(accept, std::numeric_limits<std::size_t>::max(), pairs);
     std::sort(pairs.begin(), pairs.end());
     benchmark::DoNotOptimize(pairs.data());
   }

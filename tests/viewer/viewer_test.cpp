@@ -191,6 +191,24 @@ TEST_F(Viewer, HeadlessRunWritesAPngOfTheLastFrame) {
   EXPECT_GT(distinctColours(image), 1000u);
 }
 
+TEST_F(Viewer, BadOptionsAreNamedBeforeAnyWindowOpens) {
+  const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY ";
+  const ProcessResult unknown = runCommand(noDisplay + kViewer + " tutorial --fast");
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("--fast: unknown option"), std::string::npos) << unknown.output;
+  const ProcessResult missing = runCommand(noDisplay + kViewer + " tutorial --width");
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--width: needs a value"), std::string::npos) << missing.output;
+  const ProcessResult twice = runCommand(noDisplay + kViewer + " tutorial --width 640 --width 800");
+  EXPECT_EQ(twice.status, 2) << twice.output;
+  EXPECT_NE(twice.output.find("--width: given twice (640, then 800)"), std::string::npos)
+      << twice.output;
+  // Clicks are a list: two of them are no repeat, so only the missing display stops this run.
+  const ProcessResult clicks = runCommand(noDisplay + kViewer +
+                                          " tutorial --frames 2 --click 1,1@1 --click 2,2@2");
+  EXPECT_NE(clicks.output.find("no display"), std::string::npos) << clicks.output;
+}
+
 TEST_F(Viewer, WithoutADisplayBothSayWhyAndFail) {
   const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY ";
   const ProcessResult viewerRun = runCommand(noDisplay + kViewer + " tutorial --frames 1");

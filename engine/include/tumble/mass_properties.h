@@ -19,12 +19,12 @@ struct MassProperties {
 /// Accepted masses, kg. Wide enough for a grain of dust and a ship, narrow enough that the
 /// inverse mass, the impulse m v and the energy m v^2 / 2 stay finite for every speed and size the
 /// world accepts: a 1e308 kg body on the floor would need an impulse beyond the largest double.
-inline constexpr double kMinMass = 1e-12;
-inline constexpr double kMaxMass = 1e15;
+inline constexpr double kMinMass = 1e-12;  ///< kg, the lightest body accepted
+inline constexpr double kMaxMass = 1e15;   ///< kg, the heaviest body accepted
 /// Accepted principal moments, kg m^2: the heaviest body at the largest size stays below the top
 /// bound (1e15 kg at 2e5 m is 7e24), and the inverse of the bottom one stays a normal double.
-inline constexpr double kMinMoment = 1e-40;
-inline constexpr double kMaxMoment = 1e30;
+inline constexpr double kMinMoment = 1e-40;  ///< kg m^2, the smallest principal moment accepted
+inline constexpr double kMaxMoment = 1e30;   ///< kg m^2, the largest principal moment accepted
 
 /// How mass is spread over a shape. A thin shell exists for spheres only.
 enum class MassDistribution { Solid, ThinShell };

@@ -38,7 +38,7 @@ struct StepWarnings {
   /// Touching pairs reached collision::kMaxManifolds: some contacts were left out.
   bool manifoldsLimited = false;
   /// Bodies whose travel this step exceeded the largest speculative margin, so they may pass
-  /// through a thin body unseen (beyond about 120 m/s at 60 Hz).
+  /// through a thin body unseen (beyond about 95 m/s at 60 Hz).
   std::size_t fastBodies = 0;
   BodyId fastestBody;          ///< the fastest of them (invalid when there are none)
   double fastestSpeed = 0.0;   ///< m/s, its speed (linear plus angular times its reach)
