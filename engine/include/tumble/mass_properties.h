@@ -17,8 +17,9 @@ struct MassProperties {
 };
 
 /// Accepted masses, kg. Wide enough for a grain of dust and a ship, narrow enough that the
-/// inverse mass, the impulse m v and the energy m v^2 / 2 stay finite for every speed and size the
-/// world accepts: a 1e308 kg body on the floor would need an impulse beyond the largest double.
+/// inverse mass, the impulse m v and the energy m v^2 / 2 stay finite at any speed below 1e140 m/s
+/// and any accepted size: a 1e308 kg body landing on a floor needed an impulse beyond the largest
+/// double, and a 5e-309 kg one an infinite inverse mass.
 inline constexpr double kMinMass = 1e-12;  ///< kg, the lightest body accepted
 inline constexpr double kMaxMass = 1e15;   ///< kg, the heaviest body accepted
 /// Accepted principal moments, kg m^2: the heaviest body at the largest size stays below the top
