@@ -313,7 +313,7 @@ void World::step(double dt) {
     undo();
     throw;
   } catch (const std::bad_alloc&) {
-    // The rollback copies were made before the step, so undoing allocates nothing new.
+    // Refused like an overflow: a caller can free memory or shrink the scene and step again.
     undo();
     throw Error("step: ran out of memory (" + std::to_string(liveBodies_) +
                 " bodies); the world was left as it was");
