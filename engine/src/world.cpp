@@ -421,8 +421,9 @@ double millisecondsSince(Clock::time_point& mark) {
 
 }  // namespace
 
-// The pipeline of DESIGN section 3. The world inverse inertia is refreshed wherever the
-// orientation changes (integratePositions, creation, setPose), so it always matches it.
+// One piece of a step: collide, prepare the contacts, then substeps of integrate, solve, move and
+// relax (docs/solver.md). The world inverse inertia is refreshed wherever the orientation changes
+// (integratePositions, creation, setPose), so it always matches it.
 void World::solveStep(double dt) {
   StepProfile profile;
   Clock::time_point mark = Clock::now();
