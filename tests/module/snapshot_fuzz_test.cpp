@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "module/snapshot_model.h"
+#include "support/bodies.h"
 #include "support/world_fingerprint.h"
 #include "tumble/error.h"
 #include "tumble/snapshot.h"
@@ -40,15 +41,6 @@ constexpr int kInputs = 10000;
 constexpr std::uint64_t kSeed = 20240611;
 constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
 
-BodyDef boxDef(const char* name, const Vec3& position, BodyType type = BodyType::Dynamic) {
-  BodyDef def;
-  def.name = name;
-  def.type = type;
-  def.shape = collision::Box{Vec3(0.25, 0.25, 0.25)};
-  def.position = position;
-  return def;
-}
-
 // A floor with a resting stack (asleep by the end), a kinematic paddle sweeping through a ball, a
 // cone, a destroyed box whose manifolds with the floor wait for the next step to end them, and a
 // new body in its slot.
@@ -56,13 +48,13 @@ std::unique_ptr<World> sourceWorld() {
   WorldSettings settings;
   settings.sleeping = true;
   auto world = std::make_unique<World>(settings);
-  BodyDef floor = boxDef("floor", Vec3(0.0, -0.5, 0.0), BodyType::Static);
+  BodyDef floor = namedCube("floor", Vec3(0.0, -0.5, 0.0), BodyType::Static);
   floor.shape = collision::Box{Vec3(4.0, 0.5, 4.0)};
   world->createBody(floor);
-  world->createBody(boxDef("low", Vec3(0.0, 0.25, 0.0)));
-  world->createBody(boxDef("high", Vec3(0.0, 0.75, 0.0)));
-  const BodyId doomed = world->createBody(boxDef("doomed", Vec3(1.5, 0.25, 0.0)));
-  BodyDef paddle = boxDef("paddle", Vec3(-2.0, 0.3, 1.5), BodyType::Kinematic);
+  world->createBody(namedCube("low", Vec3(0.0, 0.25, 0.0)));
+  world->createBody(namedCube("high", Vec3(0.0, 0.75, 0.0)));
+  const BodyId doomed = world->createBody(namedCube("doomed", Vec3(1.5, 0.25, 0.0)));
+  BodyDef paddle = namedCube("paddle", Vec3(-2.0, 0.3, 1.5), BodyType::Kinematic);
   paddle.linearVelocity = Vec3(0.4, 0.0, 0.0);
   world->createBody(paddle);
   BodyDef ball;
@@ -78,7 +70,7 @@ std::unique_ptr<World> sourceWorld() {
   for (int i = 0; i < 90; ++i) world->step(1.0 / 60.0);
   world->addForce(world->bodyIds()[6], Vec3(0.5, 0.0, 0.0));  // pending until the next step
   world->destroyBody(doomed);
-  world->createBody(boxDef("reused", Vec3(2.5, 1.0, 2.5)));
+  world->createBody(namedCube("reused", Vec3(2.5, 1.0, 2.5)));
   return world;
 }
 
@@ -106,7 +98,7 @@ std::string exercise(World& world, const model::Snapshot& accepted) {
     for (int i = 0; i < 3; ++i) {
       BodyId id;
       try {
-        id = w.createBody(boxDef("new", Vec3(0.6 * i, 3.0, 0.0)));
+        id = w.createBody(namedCube("new", Vec3(0.6 * i, 3.0, 0.0)));
       } catch (const Error&) {
         continue;  // legal when a restored collider id counter is at its end
       }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "module/snapshot_model.h"
+#include "support/bodies.h"
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
 #include "tumble/snapshot.h"
@@ -21,15 +22,6 @@ namespace {
 
 using model::Bytes;
 constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-
-BodyDef box(const char* name, const Vec3& position, BodyType type = BodyType::Dynamic) {
-  BodyDef def;
-  def.name = name;
-  def.type = type;
-  def.shape = collision::Box{Vec3(0.25, 0.25, 0.25)};
-  def.position = position;
-  return def;
-}
 
 struct Source {
   std::unique_ptr<World> world;
@@ -44,14 +36,14 @@ Source source() {
   WorldSettings settings;
   settings.sleeping = true;
   s.world = std::make_unique<World>(settings);
-  BodyDef floor = box("floor", Vec3(0.0, -0.5, 0.0), BodyType::Static);
+  BodyDef floor = namedCube("floor", Vec3(0.0, -0.5, 0.0), BodyType::Static);
   floor.shape = collision::Box{Vec3(3.0, 0.5, 3.0)};
   s.floor = s.world->createBody(floor);
-  s.resting = s.world->createBody(box("resting", Vec3(0.0, 0.25, 0.0)));
-  s.gone = s.world->createBody(box("gone", Vec3(1.5, 0.25, 0.0)));
+  s.resting = s.world->createBody(namedCube("resting", Vec3(0.0, 0.25, 0.0)));
+  s.gone = s.world->createBody(namedCube("gone", Vec3(1.5, 0.25, 0.0)));
   for (int i = 0; i < 20; ++i) s.world->step(1.0 / 60.0);
   s.world->destroyBody(s.gone);
-  s.reused = s.world->createBody(box("reused", Vec3(-1.5, 2.0, 0.0)));
+  s.reused = s.world->createBody(namedCube("reused", Vec3(-1.5, 2.0, 0.0)));
   return s;
 }
 
@@ -204,7 +196,7 @@ TEST_F(ModuleSnapshotValidation, TheLargestGenerationRetiresItsSlot) {
   const BodyId oldest{src.resting.index, kMax32};
   ASSERT_TRUE(world.isValid(oldest));
   world.destroyBody(oldest);
-  const BodyId next = world.createBody(box("next", Vec3(0.0, 2.0, 2.0)));
+  const BodyId next = world.createBody(namedCube("next", Vec3(0.0, 2.0, 2.0)));
   EXPECT_NE(next.generation, 0u);
   EXPECT_NE(next.index, src.resting.index) << "the retired slot was reused";
   EXPECT_FALSE(world.isValid(oldest));
@@ -230,11 +222,12 @@ TEST_F(ModuleSnapshotValidation, TheLastColliderIdIsIssuedOnceAndNeverWraps) {
   late.nextColliderId = kMax32 - 1;
   World world;
   restoreSnapshot(world, model::encode(late));
-  const BodyId last = world.createBody(box("last", Vec3(0.0, 3.0, 0.0)));
+  const BodyId last = world.createBody(namedCube("last", Vec3(0.0, 3.0, 0.0)));
   EXPECT_EQ(world.body(last).collider(), kMax32 - 1);
   const std::vector<double> before = fingerprint(world);
   const Bytes state = saveSnapshot(world);
-  EXPECT_TRUE(throwsErrorMentioning([&] { world.createBody(box("one more", Vec3(1.0, 3.0, 0.0))); },
+  const BodyDef oneMore = namedCube("one more", Vec3(1.0, 3.0, 0.0));
+  EXPECT_TRUE(throwsErrorMentioning([&] { world.createBody(oneMore); },
                                     {"collider id", "every collider id has been issued"}));
   EXPECT_EQ(fingerprint(world), before);
   EXPECT_EQ(saveSnapshot(world), state);

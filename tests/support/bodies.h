@@ -38,6 +38,17 @@ inline BodyDef ball(const Vec3& position, double radius = 0.5, double mass = 1.0
   return def;
 }
 
+/// A named cube of half side 0.25 m (1 kg when dynamic) of any type: the small
+/// worlds the snapshot tests take apart.
+inline BodyDef namedCube(const char* name, const Vec3& position, BodyType type = BodyType::Dynamic) {
+  BodyDef def;
+  def.name = name;
+  def.type = type;
+  def.shape = collision::Box{Vec3(0.25, 0.25, 0.25)};
+  def.position = position;
+  return def;
+}
+
 inline double degrees(double d) { return d * std::numbers::pi / 180.0; }
 
 }  // namespace tumble::testing
