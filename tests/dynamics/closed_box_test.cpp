@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/bodies.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -16,11 +17,7 @@ constexpr double kDt = 1.0 / 60.0;
 constexpr double kHalfWidth = 3.0, kHeight = 6.0, kWall = 0.5;  // m, inside half width and height
 
 void addWall(World& world, const Vec3& halfExtents, const Vec3& position) {
-  BodyDef def;
-  def.type = BodyType::Static;
-  def.shape = collision::Box{halfExtents};
-  def.position = position;
-  world.createBody(def);
+  world.createBody(testing::staticBox(halfExtents, position));
 }
 
 std::vector<BodyId> dropMixedShapes(World& world) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/bodies.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -17,11 +18,7 @@ constexpr int kBodies = 100;
 constexpr double kResistance = 0.003;  // m of rolling resistance and spinning friction
 
 void addWall(World& world, const Vec3& halfExtents, const Vec3& position) {
-  BodyDef def;
-  def.type = BodyType::Static;
-  def.shape = collision::Box{halfExtents};
-  def.position = position;
-  world.createBody(def);
+  world.createBody(testing::staticBox(halfExtents, position));
 }
 
 // A 4 m square bin, open at the top, and bodies of 0.12 to 0.22 m, 200 to 1000 kg/m^3 and

@@ -20,6 +20,15 @@ inline BodyDef groundSlab(double friction = 0.5, double restitution = 0.0) {
   return def;
 }
 
+/// A static box, for the walls and floors of bins and boxes.
+inline BodyDef staticBox(const Vec3& halfExtents, const Vec3& position) {
+  BodyDef def;
+  def.type = BodyType::Static;
+  def.shape = collision::Box{halfExtents};
+  def.position = position;
+  return def;
+}
+
 inline BodyDef cube(const Vec3& position, double halfSide = 0.5, double mass = 1.0) {
   BodyDef def;
   def.name = "cube";
