@@ -23,6 +23,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include "support/bodies.h"
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
 #include "tumble/snapshot.h"
@@ -36,11 +37,8 @@ using Bytes = std::vector<std::byte>;
 
 std::unique_ptr<World> smallWorld() {
   auto world = std::make_unique<World>();
-  BodyDef floor;
+  BodyDef floor = testing::staticBox(Vec3(2.0, 0.5, 2.0), Vec3(0.0, -0.5, 0.0));
   floor.name = "floor";
-  floor.type = BodyType::Static;
-  floor.shape = collision::Box{Vec3(2.0, 0.5, 2.0)};
-  floor.position = Vec3(0.0, -0.5, 0.0);
   world->createBody(floor);
   BodyDef ball;
   ball.name = "ball";

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "scenes/builtin_scenes.h"
+#include "support/bodies.h"
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
 #include "tumble/scene.h"
@@ -133,11 +134,8 @@ INSTANTIATE_TEST_SUITE_P(BuiltinScenes, ModuleSnapshot,
 // A box resting on a floor (contacts with warm-start impulses) and a ball, all small.
 std::unique_ptr<World> smallWorld() {
   auto world = std::make_unique<World>();
-  BodyDef floor;
+  BodyDef floor = testing::staticBox(Vec3(2.0, 0.5, 2.0), Vec3(0.0, -0.5, 0.0));
   floor.name = "floor";
-  floor.type = BodyType::Static;
-  floor.shape = collision::Box{Vec3(2.0, 0.5, 2.0)};
-  floor.position = Vec3(0.0, -0.5, 0.0);
   world->createBody(floor);
   BodyDef box;
   box.name = "box";
