@@ -168,6 +168,12 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       c.centreLeverB += c.points[i].leverB / double(c.pointCount);
     }
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+    c.centreRow.crossA = c.centreLeverA.cross(c.normal);
+    c.centreRow.crossB = c.centreLeverB.cross(c.normal);
+    c.centreRow.angularA = a->isDynamic() ? Vec3(a->inverseInertiaWorld() * c.centreRow.crossA) : Vec3::Zero();
+    c.centreRow.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * c.centreRow.crossB) : Vec3::Zero();
+    c.centreSeparation = 0.0;
+    for (std::size_t i = 0; i < c.pointCount; ++i) c.centreSeparation += c.points[i].separation / double(c.pointCount);
     c.startA = a->position();
     c.startB = b->position();
     c.startOrientationA = a->orientation();
@@ -257,17 +263,18 @@ Vec3 smallRotation(const Quat& now, const Quat& start) {
 }  // namespace
 
 ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) {
-  return {c.a->position() - c.startA, smallRotation(c.a->orientation(), c.startOrientationA),
-          c.b->position() - c.startB, smallRotation(c.b->orientation(), c.startOrientationB)};
+  Motion m{c.a->position() - c.startA, smallRotation(c.a->orientation(), c.startOrientationA),
+           c.b->position() - c.startB, smallRotation(c.b->orientation(), c.startOrientationB), 0.0};
+  m.normalShift = (m.shiftB - m.shiftA).dot(c.normal);
+  return m;
 }
 
 // The separation is tracked to first order in the bodies' motion since prepare, with lever arms
 // fixed in world space. Rotating the body-fixed anchors instead would make a rolling sphere's
 // anchor climb R (1 - cos(w t)) off the ground within a step, and its contact go slack.
-double ImpulseSolver::currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
-                                        const Vec3& leverB, double separationAtPrepare) {
-  const Vec3 moved = m.shiftB + m.turnB.cross(leverB) - m.shiftA - m.turnA.cross(leverA);
-  return separationAtPrepare + moved.dot(c.normal);
+double ImpulseSolver::currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare) {
+  // (turn x r) . n = turn . (r x n).
+  return separationAtPrepare + m.normalShift + m.turnB.dot(normalRow.crossB) - m.turnA.dot(normalRow.crossA);
 }
 
 std::optional<double> ImpulseSolver::departureSpeed(const Constraint& c, double separation,
@@ -304,7 +311,7 @@ void ImpulseSolver::resolveImpacts(double h) {
       bool everyPointImpacts = true;
       for (std::size_t i = 0; i < c.pointCount; ++i) {
         const Point& p = c.points[i];
-        separation[i] = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+        separation[i] = currentSeparation(motion, p.rows[0], p.separation);
         const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
         everyPointImpacts = everyPointImpacts && departureSpeed(c, separation[i], vn, h).has_value();
       }
@@ -368,14 +375,14 @@ void ImpulseSolver::solve(double h, bool useBias) {
     // Sweeping the constraints forwards and backwards in turn (symmetric Gauss-Seidel) spreads
     // a correction through a stack in both directions instead of favouring the first pair.
     Constraint& c = constraints_[backwardsConstraints ? count - 1 - n : n];
-    if (c.pointCount > 1) solveCentre(c, h, useBias);
     const Motion motion = motionSincePrepare(c);
+    if (c.pointCount > 1) solveCentre(c, motion, inverseH, useBias);
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       // Alternating the order from pass to pass keeps Gauss-Seidel from favouring one corner,
       // which would slowly twist and walk a stack sideways.
       const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
-      const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+      const double separation = currentSeparation(motion, p.rows[0], p.separation);
       auto [bias, massScale, impulseScale] = normalTarget(c, separation, inverseH, useBias);
       if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
         // The classic solver folds restitution into the velocity target.
@@ -402,16 +409,31 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   // the slip; while sliding, the accumulated impulse already points that way, and the clamped
   // vector is then exactly mu J_n against the slip, as Coulomb's law has it.
   const double bound = c.friction * p.normalImpulse;
-  double wanted[2];
-  for (int t = 0; t < 2; ++t) {
-    wanted[t] = p.tangentImpulse[t] - p.frictionMass * rowVelocity(c, c.tangent[t], p.rows[1 + t]);
+  Body& a = *c.a;
+  Body& b = *c.b;
+  const Vec3 linear = b.linearVelocity() - a.linearVelocity();
+  const Row& first = p.rows[1];
+  const Row& second = p.rows[2];
+  const double slip[2] = {
+      c.tangent[0].dot(linear) + first.crossB.dot(b.angularVelocity()) - first.crossA.dot(a.angularVelocity()),
+      c.tangent[1].dot(linear) + second.crossB.dot(b.angularVelocity()) - second.crossA.dot(a.angularVelocity())};
+  const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * slip[0],
+                            p.tangentImpulse[1] - p.frictionMass * slip[1]};
+  // Squared, so that a sticking point (the common case) needs no square root.
+  const double lengthSq = wanted[0] * wanted[0] + wanted[1] * wanted[1];
+  const double scale = lengthSq > bound * bound ? bound / std::sqrt(lengthSq) : 1.0;
+  const double delta[2] = {scale * wanted[0] - p.tangentImpulse[0], scale * wanted[1] - p.tangentImpulse[1]};
+  p.tangentImpulse[0] += delta[0];
+  p.tangentImpulse[1] += delta[1];
+  // Both rows at once: one read and one write of each body's velocities.
+  const Vec3 impulse = delta[0] * c.tangent[0] + delta[1] * c.tangent[1];
+  if (a.isDynamic()) {
+    a.linearVelocity_ -= a.inverseMass() * impulse;
+    a.angularVelocity_ -= delta[0] * first.angularA + delta[1] * second.angularA;
   }
-  const double length = std::hypot(wanted[0], wanted[1]);
-  const double scale = length > bound ? bound / length : 1.0;
-  for (int t = 0; t < 2; ++t) {
-    const double accumulated = scale * wanted[t];
-    applyRowImpulse(c, c.tangent[t], p.rows[1 + t], accumulated - p.tangentImpulse[t]);
-    p.tangentImpulse[t] = accumulated;
+  if (b.isDynamic()) {
+    b.linearVelocity_ += b.inverseMass() * impulse;
+    b.angularVelocity_ += delta[0] * first.angularB + delta[1] * second.angularB;
   }
 }
 
@@ -494,7 +516,7 @@ void ImpulseSolver::solvePush(double h, bool firstPass) {
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       const std::size_t i = (pass_ & 1) ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
-      const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+      const double separation = currentSeparation(motion, p.rows[0], p.separation);
       if (-separation <= c.splitDepth) continue;
       anyDeep_ = true;
       // The velocity rows hold the real velocities off closing, so the push is a position
@@ -530,30 +552,23 @@ void ImpulseSolver::applyPush(double h) {
   }
 }
 
-void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
+void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias) {
   // The whole manifold as one row at the centroid of its points: it carries the bulk of a load
   // (a stack's weight) symmetrically in one go, leaving the per-point rows only the balance.
-  const Motion motion = motionSincePrepare(c);
-  double separation = 0.0, accumulated = 0.0;
-  for (std::size_t i = 0; i < c.pointCount; ++i) {
-    const Point& p = c.points[i];
-    separation += currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
-    accumulated += p.normalImpulse;
-  }
-  separation /= double(c.pointCount);
-  const auto [bias, massScale, impulseScale] = normalTarget(c, separation, 1.0 / h, useBias);
-  const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
-  double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
+  const double separation =
+      currentSeparation(motion, c.centreRow, c.centreSeparation);
+  double accumulated = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) accumulated += c.points[i].normalImpulse;
+  const auto [bias, massScale, impulseScale] = normalTarget(c, separation, inverseH, useBias);
+  const double vn = rowVelocity(c, c.normal, c.centreRow);
+  const double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
   // Shared equally, the push may not make any point pull.
   const double share = impulse / double(c.pointCount);
   for (std::size_t i = 0; i < c.pointCount; ++i) {
     if (c.points[i].normalImpulse + share < 0.0) return;
   }
-  for (std::size_t i = 0; i < c.pointCount; ++i) {
-    Point& p = c.points[i];
-    p.normalImpulse += share;
-    applyImpulse(c, p, share * c.normal);
-  }
+  for (std::size_t i = 0; i < c.pointCount; ++i) c.points[i].normalImpulse += share;
+  applyRowImpulse(c, c.normal, c.centreRow, impulse);
 }
 
 void ImpulseSolver::storeImpulses() {

@@ -95,6 +95,11 @@ private:
     std::uint32_t slotA, slotB;  // the bodies' slots, indexing push_
     Vec3 centreLeverA, centreLeverB;  // m, world, from each centre of mass to the points' centroid
     double centreMass;                // effective mass of a push at the centroid
+    // The normal row at the centroid, and the points' mean separation at prepare (m): every
+    // point's row and separation are linear in its lever arm, so the centroid row moves the
+    // bodies exactly as the same share applied at each point would, in one application.
+    Row centreRow;
+    double centreSeparation;
     Vec3 startA, startB;              // m, centres of mass at prepare
     Quat startOrientationA, startOrientationB;
   };
@@ -109,7 +114,6 @@ private:
   static void solveRollingAndSpin(Constraint& c);
   /// Coulomb friction at one point, the tangent impulse bounded as a vector by mu J_n.
   static void solveFriction(Constraint& c, Point& p);
-  void solveCentre(Constraint& c, double h, bool useBias);
   /// The velocity bias and softness of a normal row at `separation` (m): speculative closing,
   /// soft push-out, or Baumgarte beyond the slop, depending on the variant and `useBias`.
   struct NormalTarget {
@@ -124,15 +128,18 @@ private:
   /// How far each body moved and turned since prepare (turn as a small rotation vector).
   struct Motion {
     Vec3 shiftA, turnA, shiftB, turnB;
+    double normalShift;  // m, (shiftB - shiftA) along the constraint's normal
   };
   static Motion motionSincePrepare(const Constraint& c);
+  void solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias);
   /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
   /// speed at the surface, both carried between the surface and `separation` (m) by the
   /// bodies' relative gravity, so the bounce is as if it happened at the surface.
   std::optional<double> departureSpeed(const Constraint& c, double separation, double normalVelocity,
                                        double h) const;
-  static double currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
-                                  const Vec3& leverB, double separationAtPrepare);
+  /// The separation of a row's point (m), from its separation at prepare: its normal row's
+  /// angular parts r x n turn the bodies' small rotations into the point's motion along n.
+  static double currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare);
 
   /// A body's push velocity (m/s and rad/s, world), and how far its contact points lie from its
   /// centre of mass (m), which turns the angular part into a speed at the surface.
