@@ -104,6 +104,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   bodies_ = bodies;
   push_.assign(bodies.size(), Push{});
   constraints_.clear();
+  pushable_.clear();
   constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
   for (collision::Manifold& m : manifolds) {
@@ -179,6 +180,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     c.startOrientationA = a->orientation();
     c.startOrientationB = b->orientation();
     points_ += c.pointCount;
+    if (mayPush(c, h * settings.substeps)) pushable_.push_back(constraints_.size());
     constraints_.push_back(c);
   }
 }
@@ -263,8 +265,16 @@ Vec3 smallRotation(const Quat& now, const Quat& start) {
 }  // namespace
 
 ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) {
-  Motion m{c.a->position() - c.startA, smallRotation(c.a->orientation(), c.startOrientationA),
-           c.b->position() - c.startB, smallRotation(c.b->orientation(), c.startOrientationB), 0.0};
+  // A static body never moves: its half costs nothing.
+  Motion m{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
+  if (c.a->type() != BodyType::Static) {
+    m.shiftA = c.a->position() - c.startA;
+    m.turnA = smallRotation(c.a->orientation(), c.startOrientationA);
+  }
+  if (c.b->type() != BodyType::Static) {
+    m.shiftB = c.b->position() - c.startB;
+    m.turnB = smallRotation(c.b->orientation(), c.startOrientationB);
+  }
   m.normalShift = (m.shiftB - m.shiftA).dot(c.normal);
   return m;
 }
@@ -350,10 +360,22 @@ void ImpulseSolver::warmStart() {
     // carried from substep to substep within it.
     applyAngularImpulse(c, c.spinImpulse * c.normal + c.rollingImpulse[0] * c.tangent[0] +
                                c.rollingImpulse[1] * c.tangent[1]);
+    Body& a = *c.a;
+    Body& b = *c.b;
     for (std::size_t i = 0; i < c.pointCount; ++i) {
+      // Through the rows' angular parts, fixed at prepare, which spares turning the impulse's
+      // moment through the inverse inertia.
       const Point& p = c.points[i];
-      applyImpulse(c, p, p.normalImpulse * c.normal + p.tangentImpulse[0] * c.tangent[0] +
-                             p.tangentImpulse[1] * c.tangent[1]);
+      const double j[3] = {p.normalImpulse, p.tangentImpulse[0], p.tangentImpulse[1]};
+      const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
+      if (a.isDynamic()) {
+        a.linearVelocity_ -= a.inverseMass() * impulse;
+        a.angularVelocity_ -= j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
+      }
+      if (b.isDynamic()) {
+        b.linearVelocity_ += b.inverseMass() * impulse;
+        b.angularVelocity_ += j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
+      }
     }
   }
 }
@@ -499,19 +521,37 @@ void ImpulseSolver::applyPushImpulse(const Constraint& c, const Vec3& direction,
   }
 }
 
+bool ImpulseSolver::mayPush(const Constraint& c, double dt) {
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) deepest = std::max(deepest, -c.points[i].separation);
+  // The fastest any point of the pair can close the contact this step, from the velocities of
+  // now and the relative gravity; an impact later in the step can beat it, and then the velocity
+  // rows hold the overlap until the next step's push takes it.
+  double reachA = 0.0, reachB = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) {
+    reachA = std::max(reachA, c.points[i].leverA.norm());
+    reachB = std::max(reachB, c.points[i].leverB.norm());
+  }
+  const double closing = (c.b->linearVelocity() - c.a->linearVelocity()).norm() +
+                         c.a->angularVelocity().norm() * reachA + c.b->angularVelocity().norm() * reachB +
+                         std::abs(c.normalGravity) * dt;
+  return deepest + closing * dt > c.splitDepth;
+}
+
 void ImpulseSolver::solvePush(double h, bool firstPass) {
   const double inverseH = 1.0 / h;
   if (firstPass) {
     for (Push& p : push_) p.linear = p.angular = Vec3::Zero();
-    for (Constraint& c : constraints_) {
+    for (const std::size_t index : pushable_) {
+      Constraint& c = constraints_[index];
       for (std::size_t i = 0; i < c.pointCount; ++i) c.points[i].pushImpulse = 0.0;
     }
     anyDeep_ = false;
   }
   // The same orders as the velocity pass just made, which has already moved the counter on.
-  const std::size_t count = constraints_.size();
+  const std::size_t count = pushable_.size();
   for (std::size_t n = 0; n < count; ++n) {
-    Constraint& c = constraints_[(pass_ & 2) ? count - 1 - n : n];
+    Constraint& c = constraints_[pushable_[(pass_ & 2) ? count - 1 - n : n]];
     const Motion motion = motionSincePrepare(c);
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       const std::size_t i = (pass_ & 1) ? c.pointCount - 1 - k : k;

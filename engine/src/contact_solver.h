@@ -150,7 +150,11 @@ private:
   void applyPushImpulse(const Constraint& c, const Vec3& direction, const Row& row, double impulse);
   double pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const;
 
+  /// Whether a point of `c` can be deeper than its split depth at some time in a step of `dt`.
+  static bool mayPush(const Constraint& c, double dt);
+
   std::vector<Constraint> constraints_;
+  std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot
   bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
