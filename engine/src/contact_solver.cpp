@@ -12,6 +12,11 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
+// How much stiffer than its own effective mass makes it a loaded row's spring may be. The spring
+// of the body between two loaded rows is the stack's fastest mode: at twice the stiffness (a
+// frequency omega h sqrt(2) = 1.11 per substep) the stacks hold, at four times (1.57) the tower,
+// the 100:1 pair and the 55-cube pyramid shake apart within seconds.
+constexpr double kMaxLoadStiffening = 2.0;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
 constexpr double kShallowPushShare = 0.125;
@@ -85,6 +90,26 @@ Softness makeSoftness(double hertz, double dampingRatio, double h) {
   return {omega / a1, a2 * a3, a3};
 }
 
+Softness scaleSpringMass(const Softness& softness, double ratio) {
+  // A rigid row (no leak) has no spring to stiffen.
+  if (softness.impulseScale == 0.0 || ratio == 1.0) return softness;
+  const double a2 = ratio * softness.massScale / softness.impulseScale;
+  const double a3 = 1.0 / (1.0 + a2);
+  return {softness.biasRate, a2 * a3, a3};
+}
+
+Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, double impulse,
+                                     double h) const {
+  // A row settles where its spring carries its load: W / (m_s omega^2) deep for a spring mass
+  // m_s. With the row's own effective mass as m_s, a light body under a heavy one gives way by
+  // the ratio of their masses; the load's own mass, W / g, would make every loaded contact settle
+  // g / omega^2 deep, but only a bounded share of it keeps one pass per substep stable.
+  const double g = settings_.gravity.norm();
+  if (!(mass > 0.0) || !(g > 0.0) || !(impulse > 0.0)) return softness;
+  const double loadMass = impulse / (h * g);
+  return scaleSpringMass(softness, std::clamp(loadMass / mass, 1.0, kMaxLoadStiffening));
+}
+
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                             const WorldSettings& settings, double h) {
   settings_ = settings;
@@ -144,6 +169,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.separation = -cp.depth;
       p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
       p.normalImpulse = cp.normalImpulse;
+      p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
       push_[c.slotA].reach = std::max(push_[c.slotA].reach, p.leverA.norm());
       push_[c.slotB].reach = std::max(push_[c.slotB].reach, p.leverB.norm());
       p.tangentImpulse[0] = cp.tangentImpulse[0];
@@ -168,6 +194,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       c.centreLeverB += c.points[i].leverB / double(c.pointCount);
     }
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+    double load = 0.0;
+    for (std::size_t i = 0; i < c.pointCount; ++i) load += c.points[i].normalImpulse;
+    c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
     c.startA = a->position();
     c.startB = b->position();
     c.startOrientationA = a->orientation();
@@ -376,7 +405,7 @@ void ImpulseSolver::solve(double h, bool useBias) {
       const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
       const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
-      auto [bias, massScale, impulseScale] = normalTarget(c, separation, inverseH, useBias);
+      auto [bias, massScale, impulseScale] = normalTarget(c, p.softness, separation, inverseH, useBias);
       if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
         // The classic solver folds restitution into the velocity target.
         bias = std::min(bias, c.restitution * p.approachSpeed);
@@ -415,21 +444,21 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   }
 }
 
-ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, double separation,
-                                                       double inverseH, bool useBias) const {
+ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, const Softness& softness,
+                                                       double separation, double inverseH,
+                                                       bool useBias) const {
   if (separation > 0.0) {
     // Speculative: the bodies may close the gap this substep, but not more.
     return {separation * inverseH, 1.0, 0.0};
   }
   // A deep overlap is the split impulse's (solvePush): here it is only kept from closing.
   if (!useBias || -separation > c.splitDepth) return {0.0, 1.0, 0.0};
-  return pushTarget(c, separation, inverseH);
+  return pushTarget(softness, separation, inverseH);
 }
 
-ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Constraint& c, double separation,
+ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Softness& soft, double separation,
                                                      double inverseH) const {
   if (settings_.contactSolver == tumble::ContactSolver::SoftStep) {
-    const Softness& soft = *c.softness;
     return {std::max(soft.biasRate * separation, -settings_.maxPushVelocity), soft.massScale,
             soft.impulseScale};
   }
@@ -499,7 +528,7 @@ void ImpulseSolver::solvePush(double h, bool firstPass) {
       anyDeep_ = true;
       // The velocity rows hold the real velocities off closing, so the push is a position
       // correction only: no leak of the accumulated impulse, which lives one substep.
-      const NormalTarget target = pushTarget(c, separation, inverseH);
+      const NormalTarget target = pushTarget(*c.softness, separation, inverseH);
       const double vn = pushRowVelocity(c, c.normal, p.rows[0]);
       const double accumulated =
           std::max(p.pushImpulse - p.normalMass * target.massScale * (vn + target.bias), 0.0);
@@ -541,7 +570,7 @@ void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
     accumulated += p.normalImpulse;
   }
   separation /= double(c.pointCount);
-  const auto [bias, massScale, impulseScale] = normalTarget(c, separation, 1.0 / h, useBias);
+  const auto [bias, massScale, impulseScale] = normalTarget(c, c.centreSoftness, separation, 1.0 / h, useBias);
   const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
   double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
   // Shared equally, the push may not make any point pull.

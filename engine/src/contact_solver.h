@@ -25,6 +25,9 @@ struct Softness {
   double impulseScale = 0.0;  ///< leaks accumulated impulse, which makes the constraint soft
 };
 Softness makeSoftness(double hertz, double dampingRatio, double h);
+/// The same spring and damping ratio on a spring mass `ratio` times the row's effective mass:
+/// stiffness and damping both scale by it, so the bias rate stays and a2 = h omega a1 scales.
+Softness scaleSpringMass(const Softness& softness, double ratio);
 
 class ImpulseSolver {
 public:
@@ -69,6 +72,7 @@ private:
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double pushImpulse = 0.0;  // N s, of the split impulse, this substep only
+    Softness softness;         // the manifold's, stiffened for the point's load (loadSoftness())
     // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
     // approaching): the sequential impulse variant's restitution target.
     double approachSpeed = 0.0;
@@ -95,6 +99,7 @@ private:
     std::uint32_t slotA, slotB;  // the bodies' slots, indexing push_
     Vec3 centreLeverA, centreLeverB;  // m, world, from each centre of mass to the points' centroid
     double centreMass;                // effective mass of a push at the centroid
+    Softness centreSoftness;          // the manifold's, stiffened for its whole load
     Vec3 startA, startB;              // m, centres of mass at prepare
     Quat startOrientationA, startOrientationB;
   };
@@ -115,11 +120,16 @@ private:
   struct NormalTarget {
     double bias, massScale, impulseScale;
   };
-  NormalTarget normalTarget(const Constraint& c, double separation, double inverseH, bool useBias) const;
-  /// The push-out target at `separation` (m, negative): soft, or Baumgarte beyond the slop, at
-  /// most maxPushVelocity. The velocity rows use it for shallow overlaps, the split impulse for
-  /// deep ones.
-  NormalTarget pushTarget(const Constraint& c, double separation, double inverseH) const;
+  NormalTarget normalTarget(const Constraint& c, const Softness& softness, double separation,
+                            double inverseH, bool useBias) const;
+  /// The push-out target at `separation` (m, negative): soft (with `softness`), or Baumgarte
+  /// beyond the slop, at most maxPushVelocity. The velocity rows use it for shallow overlaps, the
+  /// split impulse for deep ones.
+  NormalTarget pushTarget(const Softness& softness, double separation, double inverseH) const;
+  /// The softness of a row of effective mass `mass` (kg) that carried `impulse` (N s) in the last
+  /// substep: its spring mass is the mass that load weighs, bounded by the row's own mass below
+  /// and twice it above (docs/solver.md, "Load-aware stiffness").
+  Softness loadSoftness(const Softness& softness, double mass, double impulse, double h) const;
   double splitDepth(const Softness& softness, double h) const;
   /// How far each body moved and turned since prepare (turn as a small rotation vector).
   struct Motion {
