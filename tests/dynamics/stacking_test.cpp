@@ -40,28 +40,29 @@ TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
       ids.push_back(world.createBody(cube(Vec3(-0.5 * (9 - row) + i, 0.5 + row, 0.0))));
     }
   }
-  EXPECT_LT(maxDrift(world, ids, 20.0), 0.02);
+  // 1.19 mm measured; 2.05 mm with springs that ignore their load.
+  EXPECT_LT(maxDrift(world, ids, 20.0), 0.0016);
 }
 
 // Soft contacts settle where the spring carries the load: a contact carrying the weight W of the
-// bodies above it, between bodies of effective mass m, is compressed W / (m omega^2). At the
-// default 60 Hz (120 Hz against the floor) the ten-cube tower adds up to 6.4 mm and the 100 kg
-// cube on a 1 kg one to 8.7 mm: both under the 1 cm the tests allow, with 1 iteration per
-// substep (docs/solver.md).
+// bodies above it is compressed W / (m_s omega^2), the spring mass m_s being the pair's
+// effective mass m stiffened for the load up to 2 m. At the default 60 Hz (120 Hz against the
+// floor) the ten-cube tower settles 3.2 mm and the 100 kg cube on a 1 kg one 4.4 mm, half of
+// what springs of mass m gave (6.4 and 8.7 mm), with 1 iteration per substep (docs/solver.md).
 TEST(Stacking, TowerOfTenCubesStands) {
   World world;
   world.createBody(groundSlab());
   std::vector<BodyId> ids;
   for (int i = 0; i < 10; ++i) ids.push_back(world.createBody(cube(Vec3(0.0, 0.5 + i, 0.0))));
-  EXPECT_LT(maxDrift(world, ids, 20.0), 0.01);
+  EXPECT_LT(maxDrift(world, ids, 20.0), 0.0045);
 }
 
-TEST(Stacking, HeavyCubeOnALightOneSinksLessThanACentimetre) {
+TEST(Stacking, HeavyCubeOnALightOneSinksLessThanSixMillimetres) {
   World world;
   world.createBody(groundSlab());
   world.createBody(cube(Vec3(0.0, 0.5, 0.0), 0.5, 1.0));
   const BodyId heavy = world.createBody(cube(Vec3(0.0, 1.5, 0.0), 0.5, 100.0));
-  EXPECT_LT(maxDrift(world, {heavy}, 20.0), 0.01);
+  EXPECT_LT(maxDrift(world, {heavy}, 20.0), 0.006);
 }
 
 TEST(Stacking, ConeOnItsBaseStaysUpright) {
