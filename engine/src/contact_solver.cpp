@@ -12,10 +12,10 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
-// How much stiffer than its own effective mass makes it a loaded row's spring may be. The spring
-// of the body between two loaded rows is the stack's fastest mode: at twice the stiffness (a
-// frequency omega h sqrt(2) = 1.11 per substep) the stacks hold, at four times (1.57) the tower,
-// the 100:1 pair and the 55-cube pyramid shake apart within seconds.
+// How much stiffer than its own effective mass makes it a loaded row's spring may be. One pass
+// per substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
+// 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
+// walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
 constexpr double kMaxLoadStiffening = 2.0;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
