@@ -44,6 +44,24 @@ TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
   EXPECT_LT(maxDrift(world, ids, 20.0), 0.0016);
 }
 
+// Each cube rests half on each of two below it, and the top one sinks by the compressions of
+// every layer under it, each loaded more than the one above.
+TEST(Stacking, PyramidOfOneHundredTwentyCubesStands) {
+  World world;
+  world.createBody(groundSlab());
+  std::vector<BodyId> ids;
+  for (int row = 0; row < 15; ++row) {
+    for (int i = 0; i < 15 - row; ++i) {
+      ids.push_back(world.createBody(cube(Vec3(-0.5 * (14 - row) + i, 0.5 + row, 0.0))));
+    }
+  }
+  const double topHeight = world.body(ids.back()).position().y();
+  // 3.9 mm measured, most of it the first half second, while the contacts first take the load.
+  EXPECT_LT(maxDrift(world, ids, 20.0), 0.006);
+  // 2.29 mm measured; 4.47 mm with springs that ignore their load.
+  EXPECT_LT(topHeight - world.body(ids.back()).position().y(), 0.0032);
+}
+
 // Soft contacts settle where the spring carries the load: a contact carrying the weight W of the
 // bodies above it is compressed W / (m_s omega^2), the spring mass m_s being the pair's
 // effective mass m stiffened for the load up to 2 m. At the default 60 Hz (120 Hz against the
