@@ -570,7 +570,8 @@ void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
     accumulated += p.normalImpulse;
   }
   separation /= double(c.pointCount);
-  const auto [bias, massScale, impulseScale] = normalTarget(c, c.centreSoftness, separation, 1.0 / h, useBias);
+  const auto [bias, massScale, impulseScale] =
+      normalTarget(c, c.centreSoftness, separation, 1.0 / h, useBias);
   const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
   double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
   // Shared equally, the push may not make any point pull.
