@@ -12,8 +12,8 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
-// How much stiffer than its own effective mass makes it a loaded row's spring may be. One pass
-// per substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
+// The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
+// substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
 // 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
 // walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
 constexpr double kMaxLoadStiffening = 2.0;
