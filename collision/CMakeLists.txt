@@ -10,6 +10,7 @@ add_library(tumble_collision
   src/manifold_match.cpp
   src/manifold_reduce.cpp
   src/narrow_phase.cpp
+  src/pair_cache.cpp
   src/normal_refinement.cpp
   src/ray_cast.cpp
   src/shape.cpp

@@ -56,7 +56,7 @@ ColliderId CollisionWorld::add(const ColliderDef& def) {
   c.isStatic = def.isStatic;
   c.group = def.group;
   c.mask = def.mask;
-  c.fcl = m_impl->shapes.get(c.shape);
+  Impl::setShapeFields(c, m_impl->shapes);
   const ColliderId id = m_impl->nextId++;
   m_impl->broadphase.add(id, c.fcl, c.worldPose, Impl::broadphaseBox(c, m_settings.speculativeMargin));
   m_impl->colliders.emplace(id, std::move(c));
@@ -119,9 +119,12 @@ void CollisionWorld::update() {
   impl.rawPairs.erase(std::unique(impl.rawPairs.begin(), impl.rawPairs.end()), impl.rawPairs.end());
 
   m_candidates.clear();
+  m_cacheStats = {};
   std::vector<Manifold>& fresh = impl.spareManifolds;
   fresh.clear();
   fresh.reserve(impl.rawPairs.size());  // every manifold comes from one candidate pair
+  const double margin = m_settings.speculativeMargin;
+  std::size_t previous = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
   for (const auto& [idA, idB] : impl.rawPairs) {
     if (fresh.size() == kMaxManifolds) {
       m_budget.manifoldsLimited = true;
@@ -130,9 +133,23 @@ void CollisionWorld::update() {
     const Collider& ca = impl.colliders.at(idA);
     const Collider& cb = impl.colliders.at(idB);
     m_candidates.push_back({idA, idB, ca.owner, cb.owner});
+    while (previous < m_manifolds.size() &&
+           std::pair{m_manifolds[previous].a, m_manifolds[previous].b} < std::pair{idA, idB}) {
+      ++previous;
+    }
+    if (previous < m_manifolds.size() && m_manifolds[previous].a == idA &&
+        m_manifolds[previous].b == idB) {
+      Manifold& reused = fresh.emplace_back();
+      if (detail::refreshFromCache(m_manifolds[previous], ca.cacheGeometry(), cb.cacheGeometry(),
+                                   margin, reused)) {
+        ++m_cacheStats.reused;
+        continue;
+      }
+      fresh.pop_back();
+    }
+    ++m_cacheStats.narrowphase;
     std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,
-                                                       *cb.fcl, cb.worldPose,
-                                                       m_settings.speculativeMargin);
+                                                       *cb.fcl, cb.worldPose, margin);
     if (!m) {
       continue;
     }
@@ -145,6 +162,7 @@ void CollisionWorld::update() {
       p.localA = ca.localPose.transformPoint(p.localA);
       p.localB = cb.localPose.transformPoint(p.localB);
     }
+    detail::recordBuild(*m, ca.worldPose, cb.worldPose, margin);
     fresh.push_back(*m);
   }
 

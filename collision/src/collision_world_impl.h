@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fcl_adapter.h"
+#include "pair_cache.h"
 #include "tumble/collision/collision_world.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
@@ -24,6 +25,10 @@ struct Collider {
   std::uint32_t group = 1;
   std::uint32_t mask = kAllGroups;
   FclShapePtr fcl;
+  double reach = 0.0;  ///< m, shapeReach(shape), for the pair cache
+  double size = 0.0;   ///< m, shapeSize(shape), for the pair cache
+
+  CacheGeometry cacheGeometry() const { return {localPose, worldPose, reach, size}; }
 };
 
 inline void checkSettings(const CollisionSettings& s) {
@@ -45,6 +50,13 @@ struct CollisionWorld::Impl {
   /// The previous update's manifold storage, reused so that a pile of a thousand bodies does not
   /// reallocate (and copy) its manifolds every step.
   std::vector<Manifold> spareManifolds;
+
+  /// The shape-derived fields of a collider whose shape is set.
+  static void setShapeFields(Collider& c, detail::FclShapeCache& shapes) {
+    c.fcl = shapes.get(c.shape);
+    c.reach = detail::shapeReach(c.shape);
+    c.size = detail::shapeSize(c.shape);
+  }
 
   Collider& find(ColliderId id, const char* field) {
     auto it = colliders.find(id);

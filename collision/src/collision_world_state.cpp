@@ -42,6 +42,11 @@ void checkOwner(ColliderId id, std::uint64_t owner, const OwnerOf& ownerOf, cons
   }
 }
 
+// The pose as stored, not renormalised: a restored world must see the very same bits.
+void checkStoredPose(const Pose& pose, const std::string& field) {
+  detail::checkedPose(pose, field);
+}
+
 void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf, const std::string& field) {
   checkPairIds(m.a, m.b, nextId, field);
   checkOwner(m.a, m.ownerA, ownerOf, field + ".owner_a");
@@ -49,6 +54,10 @@ void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
   requireUnitVector(m.normal, field + ".normal");
   requireUnitVector(m.tangent1, field + ".tangent1");
   requireUnitVector(m.tangent2, field + ".tangent2");
+  // Checked whether in use or not, so that a stored state has no unchecked numbers in it.
+  checkStoredPose(m.build.relativePose, field + ".build.relative_pose");
+  requireUnitVector(m.build.normalInA, field + ".build.normal_in_a");
+  detail::requireNonNegative(m.build.margin, field + ".build.margin");
   if (m.pointCount > kMaxManifoldPoints) {
     tumble::detail::throwField(field + ".point_count", m.pointCount, "must be at most 4");
   }
@@ -104,11 +113,6 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
   checkPairList(state.beginEvents, "contacts.begin_events");
   checkPairList(state.persistEvents, "contacts.persist_events");
   checkPairList(state.endEvents, "contacts.end_events");
-}
-
-// The pose as stored, not renormalised: a restored world must see the very same bits.
-void checkStoredPose(const Pose& pose, const std::string& field) {
-  detail::checkedPose(pose, field);
 }
 
 }  // namespace
@@ -187,7 +191,7 @@ void CollisionWorld::importState(const CollisionState& state) {
     c.isStatic = record.isStatic;
     c.group = record.group;
     c.mask = record.mask;
-    c.fcl = fresh->shapes.get(c.shape);
+    Impl::setShapeFields(c, fresh->shapes);
     fresh->broadphase.add(record.id, c.fcl, c.worldPose, Impl::broadphaseBox(c, margin));
     fresh->colliders.emplace(record.id, std::move(c));
   }

@@ -100,6 +100,11 @@ void writeManifold(ByteWriter& out, const Manifold& m) {
     out.f64(p.tangentImpulse[0]);
     out.f64(p.tangentImpulse[1]);
   }
+  // The pose the points were built at: a restored world reuses them exactly when this one would.
+  out.boolean(m.build.valid);
+  out.pose(m.build.relativePose);
+  out.vec3(m.build.normalInA);
+  out.f64(m.build.margin);
 }
 
 void writeCollision(ByteWriter& out, const CollisionState& state) {
@@ -132,7 +137,7 @@ void writeCollision(ByteWriter& out, const CollisionState& state) {
 // Smallest encodings, for refusing counts that cannot fit before allocating for them.
 constexpr std::size_t kMinSlotBytes = 5;
 constexpr std::size_t kMinColliderBytes = 4 + 9 + 56 + 56 + 8 + 1 + 8;
-constexpr std::size_t kMinManifoldBytes = 4 + 4 + 8 + 8 + 72 + 1;
+constexpr std::size_t kMinManifoldBytes = 4 + 4 + 8 + 8 + 72 + 1 + (1 + 56 + 24 + 8);
 constexpr std::size_t kPairBytes = 24;
 
 template <typename Enum>
@@ -235,6 +240,10 @@ Manifold readManifold(ByteReader& in) {
     p.tangentImpulse[0] = in.f64();
     p.tangentImpulse[1] = in.f64();
   }
+  m.build.valid = in.boolean();
+  m.build.relativePose = in.pose();
+  m.build.normalInA = in.vec3();
+  m.build.margin = in.f64();
   return m;
 }
 

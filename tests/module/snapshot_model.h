@@ -70,6 +70,10 @@ struct Manifold {
   std::array<double, 3> normal{}, tangent1{}, tangent2{};
   std::uint8_t pointCount = 0;
   std::array<Point, 4> points{};
+  std::uint8_t buildValid = 0;
+  std::array<double, 7> buildRelativePose{};  // position, then w x y z
+  std::array<double, 3> buildNormalInA{};
+  double buildMargin = 0;
 };
 
 struct Pair {
@@ -209,6 +213,10 @@ void visit(V& v, Snapshot& s) {
       v.f64(p.normalImpulse, Tag::Real);
       reals(v, p.tangentImpulse);
     }
+    v.u8(m.buildValid, Tag::Flag);
+    reals(v, m.buildRelativePose);
+    reals(v, m.buildNormalInA);
+    v.f64(m.buildMargin, Tag::Real);
   });
   for (std::vector<Pair>* list : {&s.candidates, &s.beginEvents, &s.persistEvents, &s.endEvents}) {
     v.list(*list, [&](Pair& p) { visitPair(v, p); });
@@ -282,7 +290,7 @@ public:
     auto push = [&](std::uint64_t v, int count) {
       for (int i = 0; i < count; ++i) out.push_back(static_cast<std::byte>(v >> (8 * i)));
     };
-    push(1, 4);
+    push(2, 4);  // the format version
     push(payload_.size(), 8);
     push(fnv1a(payload_.data(), payload_.size()), 8);
     out.insert(out.end(), payload_.begin(), payload_.end());

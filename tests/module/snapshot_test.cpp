@@ -382,9 +382,9 @@ TEST(ModuleSnapshot, WrongMagicAndVersionAreNamed) {
   std::memcpy(scene.data(), "{\"format", 8);
   EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, scene); }, {"bad magic", "TUMBSNAP"}));
   Bytes future(snapshot);
-  future[8] = std::byte{2};
+  future[8] = std::byte{3};
   EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, future); },
-                                    {"unsupported version 2", "reads version 1"}));
+                                    {"unsupported version 3", "reads version 2"}));
   EXPECT_TRUE(target.unchanged(before));
 }
 

@@ -3,6 +3,7 @@
 //
 //   setBodyPose(...) for every moved collider, then update():
 //     broadphase (FCL AABB tree, one refit)  -> candidate pairs sorted by id
+//     pair cache (a pair that hardly moved)  -> last step's points refreshed from their anchors
 //     narrowphase (FCL normal and depth)     -> features clipped into <= 4 points
 //     persistence (match to last step)       -> ids and impulses carried, events recorded
 //
@@ -27,6 +28,25 @@ inline constexpr std::size_t kMaxCandidatePairs = std::size_t{1} << 17;
 /// Most manifolds one update() keeps (up to kMaxManifoldPoints points each); the rest are
 /// dropped for that update and `budget().manifoldsLimited` says so.
 inline constexpr std::size_t kMaxManifolds = std::size_t{1} << 16;
+
+/// m: a manifold is reused, its points refreshed from their anchors, while no point of either
+/// collider moved further than this relative to the other since the narrowphase built it. Also
+/// at most kPairCacheAngle times the smaller collider's size and kPairCacheMarginShare times the
+/// margin; docs/collision.md gives the reasons.
+inline constexpr double kPairCacheDistance = 1e-3;
+/// rad: the most the two colliders may have turned relative to each other for a reuse; also,
+/// times the smaller collider's size, a bound on the distance.
+inline constexpr double kPairCacheAngle = 0.035;
+/// The share of the speculative margin a reused pair may move: a feature further than the margin
+/// when the manifold was built is still further than 3/4 of it.
+inline constexpr double kPairCacheMarginShare = 0.25;
+
+/// How the last update() found its manifolds.
+struct PairCacheStats {
+  std::size_t reused = 0;       ///< manifolds refreshed from the previous update's
+  std::size_t narrowphase = 0;  ///< candidate pairs that went through the narrowphase
+  std::size_t separated = 0;    ///< candidate pairs a cheap bound showed apart by more than the margin
+};
 
 /// Whether the last update() reached a budget and so left contacts out.
 struct UpdateBudget {
@@ -88,6 +108,8 @@ public:
   void update();
   /// Which budgets the last update() reached.
   const UpdateBudget& budget() const { return m_budget; }
+  /// How many of the last update()'s manifolds were reused rather than built.
+  const PairCacheStats& pairCacheStats() const { return m_cacheStats; }
 
   /// Sorted by (a, b). The solver may write the impulses of the points back.
   const std::vector<Manifold>& manifolds() const { return m_manifolds; }
@@ -134,6 +156,7 @@ private:
   std::vector<Manifold> m_manifolds;
   std::vector<ContactPair> m_begin, m_persist, m_end;
   UpdateBudget m_budget;
+  PairCacheStats m_cacheStats;
 };
 
 }  // namespace tumble::collision

@@ -31,6 +31,16 @@ struct ContactPoint {
   std::array<double, 2> tangentImpulse{};     ///< N s, along tangent1 and tangent2
 };
 
+/// Where the narrowphase last built a manifold. While the two colliders keep nearly this relative
+/// pose, update() refreshes the points from their anchors instead of running the narrowphase
+/// again (CollisionWorld::update, docs/collision.md).
+struct ManifoldBuild {
+  bool valid = false;             ///< false: the next update() runs the narrowphase for this pair
+  Pose relativePose;              ///< m and unit quaternion: B's shape frame in A's shape frame
+  Vec3 normalInA = Vec3::UnitY(); ///< unit, the normal in A's shape frame
+  double margin = 0.0;            ///< m, the speculative margin it was built with
+};
+
 /// The contact between one pair of colliders: a shared normal and up to four points.
 struct Manifold {
   ColliderId a = 0;             ///< the lower id of the pair
@@ -43,6 +53,7 @@ struct Manifold {
   Vec3 tangent2 = Vec3::UnitX();  ///< unit, world, perpendicular to the normal and tangent1
   std::array<ContactPoint, kMaxManifoldPoints> points{};  ///< the first pointCount are in use
   std::size_t pointCount = 0;                              ///< 0 to kMaxManifoldPoints
+  ManifoldBuild build;  ///< the pose its points were found at, for reusing them
 
   /// The points in use, writable (the solver stores impulses in them).
   std::span<ContactPoint> contacts() { return {points.data(), pointCount}; }

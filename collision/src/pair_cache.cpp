@@ -1,0 +1,117 @@
+#include "pair_cache.h"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include "tumble/collision/collision_world.h"
+
+namespace tumble::collision::detail {
+
+double shapeReach(const Shape& shape) {
+  if (const auto* s = std::get_if<Sphere>(&shape)) {
+    return s->radius;
+  }
+  if (const auto* b = std::get_if<Box>(&shape)) {
+    return b->halfExtents.norm();
+  }
+  const auto& c = std::get<Cone>(shape);
+  return std::hypot(c.radius, 0.5 * c.height);
+}
+
+double shapeSize(const Shape& shape) {
+  if (const auto* s = std::get_if<Sphere>(&shape)) {
+    return s->radius;
+  }
+  if (const auto* b = std::get_if<Box>(&shape)) {
+    return b->halfExtents.minCoeff();
+  }
+  const auto& c = std::get<Cone>(shape);
+  return std::min(c.radius, 0.5 * c.height);
+}
+
+double pairCacheTolerance(double sizeA, double sizeB, double margin) {
+  return std::min({kPairCacheDistance, kPairCacheAngle * std::min(sizeA, sizeB),
+                   kPairCacheMarginShare * margin});
+}
+
+void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double margin) {
+  m.build.valid = true;
+  m.build.relativePose = shapeA.inverse() * shapeB;
+  m.build.normalInA = shapeA.orientation.conjugate() * m.normal;
+  m.build.margin = margin;
+}
+
+namespace {
+
+/// rad: the angle of the rotation `q` (of either sign).
+double rotationAngle(const Quat& q) {
+  return 2.0 * std::asin(std::min(1.0, q.vec().norm()));
+}
+
+/// The origin of the first frame seen from the second, for the relative pose second-in-first.
+Vec3 inverseOrigin(const Pose& relative) {
+  return relative.orientation.conjugate() * (-relative.position);
+}
+
+}  // namespace
+
+bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
+                      double margin, Manifold& out) {
+  const ManifoldBuild& build = cached.build;
+  // The margin decides which points the narrowphase keeps, so a manifold built with another one
+  // is not the manifold this margin would give.
+  if (!build.valid || build.margin != margin || cached.pointCount == 0) {
+    return false;
+  }
+  const double tolerance = pairCacheTolerance(a.size, b.size, margin);
+  const Pose relative = a.worldPose.inverse() * b.worldPose;
+  const double angle =
+      rotationAngle(build.relativePose.orientation.conjugate() * relative.orientation);
+  if (!(angle <= kPairCacheAngle)) {
+    return false;
+  }
+  // How far a point of B moved in A's frame, bounded two ways: B's origin moved plus the turn
+  // times B's reach; or A's origin seen from B plus the turn times A's reach, plus what turning
+  // the frame does to the gap vector between the anchors (at most margin plus depth long). The
+  // second is the tight one when A is a small body on a large one.
+  double longest = margin;
+  for (const ContactPoint& p : cached.contacts()) {
+    longest = std::max(longest, margin + std::abs(p.depth));
+  }
+  const double movedB = (relative.position - build.relativePose.position).norm() + angle * b.reach;
+  const double movedA = (inverseOrigin(relative) - inverseOrigin(build.relativePose)).norm() +
+                        angle * (a.reach + longest);
+  if (!(std::min(movedA, movedB) <= tolerance)) {
+    return false;
+  }
+
+  const Vec3 normal = (a.worldPose.orientation * build.normalInA).normalized();
+  out.a = cached.a;
+  out.b = cached.b;
+  out.ownerA = cached.ownerA;
+  out.ownerB = cached.ownerB;
+  out.normal = normal;
+  tangentBasis(normal, out.tangent1, out.tangent2);
+  out.build = build;
+  out.pointCount = 0;
+  // A freshly built point has its anchors on one line along the normal; one that drifted across
+  // it by more than the pose allows no longer faces the other surface.
+  const double slideLimit = 2.0 * tolerance + angle * longest;
+  for (const ContactPoint& p : cached.contacts()) {
+    const Vec3 onA = a.worldPose.transformPoint(a.localPose.inverseTransformPoint(p.localA));
+    const Vec3 onB = b.worldPose.transformPoint(b.localPose.inverseTransformPoint(p.localB));
+    const Vec3 gap = onA - onB;
+    const double depth = gap.dot(normal);
+    if (depth < -margin || (gap - depth * normal).norm() > slideLimit) {
+      continue;
+    }
+    ContactPoint& q = out.points[out.pointCount++];
+    q = p;
+    q.position = 0.5 * (onA + onB);
+    q.depth = depth;
+  }
+  return out.pointCount > 0;
+}
+
+}  // namespace tumble::collision::detail
