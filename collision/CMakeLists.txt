@@ -13,6 +13,7 @@ add_library(tumble_collision
   src/pair_cache.cpp
   src/normal_refinement.cpp
   src/ray_cast.cpp
+  src/separation_bound.cpp
   src/shape.cpp
   src/support_feature.cpp
   src/validation.cpp

@@ -9,6 +9,7 @@
 #include "fcl_adapter.h"
 #include "manifold_match.h"
 #include "narrow_phase_detail.h"
+#include "separation_bound.h"
 #include "tumble/collision/ray_cast.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
@@ -146,6 +147,11 @@ void CollisionWorld::update() {
         continue;
       }
       fresh.pop_back();
+    }
+    if (detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
+        margin + detail::kSeparationSlack) {
+      ++m_cacheStats.separated;
+      continue;
     }
     ++m_cacheStats.narrowphase;
     std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,

@@ -4,6 +4,7 @@ add_executable(tumble_collision_tests
   collision_state_test.cpp
   narrow_phase_test.cpp
   near_touching_test.cpp
+  pair_cache_test.cpp
   persistence_test.cpp
   public_headers_test.cpp
   ray_cast_test.cpp

@@ -263,5 +263,27 @@ TEST_F(ModuleSnapshotValidation, CollidersFollowTheirBodiesAndTheMarginItsBounds
   EXPECT_TRUE(refused(loose, {"contacts.settings.match_distance = 0.5"}));
 }
 
+// The pose a manifold was built at decides whether the next step reuses its points, so a stored
+// one is checked like any other pose and normal.
+TEST_F(ModuleSnapshotValidation, AManifoldsBuildPoseIsChecked) {
+  ASSERT_FALSE(decoded.manifolds.empty());
+  EXPECT_EQ(decoded.manifolds[0].buildValid, 1);
+  model::Snapshot flag = decoded;
+  flag.manifolds[0].buildValid = 2;
+  EXPECT_TRUE(refused(flag, {"manifold 0", "a flag must be 0 or 1, not 2"}));
+  model::Snapshot turned = decoded;
+  turned.manifolds[0].buildRelativePose[3] += 0.5;  // w
+  EXPECT_TRUE(refused(turned, {"contacts.manifolds[0].build.relative_pose.orientation"}));
+  model::Snapshot far = decoded;
+  far.manifolds[0].buildRelativePose[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(refused(far, {"contacts.manifolds[0].build.relative_pose.position"}));
+  model::Snapshot longNormal = decoded;
+  longNormal.manifolds[0].buildNormalInA = {0.0, 2.0, 0.0};
+  EXPECT_TRUE(refused(longNormal, {"contacts.manifolds[0].build.normal_in_a", "unit length"}));
+  model::Snapshot negative = decoded;
+  negative.manifolds[0].buildMargin = -0.01;
+  EXPECT_TRUE(refused(negative, {"contacts.manifolds[0].build.margin = -0.01"}));
+}
+
 }  // namespace
 }  // namespace tumble::testing

@@ -1,0 +1,307 @@
+// The pair cache: a manifold reused while its pair hardly moved must agree with the one the
+// narrowphase would build at the same poses, in the motions where a stale one would hurt (a
+// turning box, a cone rolling on its rim, a sphere rolling over an edge); a pair that moved past
+// the tolerance is built again; the record survives a rollback.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "geometry_oracle.h"
+#include "tumble/collision/collision_world.h"
+#include "tumble/collision/narrow_phase.h"
+
+namespace tumble::collision::test {
+namespace {
+
+constexpr double kMargin = 0.02;
+constexpr double kDepthTolerance = 1e-4;  // m
+constexpr double kNormalTolerance = 0.01; // rad
+
+ColliderDef staticBox(const Vec3& halfExtents, const Pose& pose) {
+  ColliderDef def;
+  def.shape = Box{halfExtents};
+  def.bodyPose = pose;
+  def.isStatic = true;
+  def.owner = 1;
+  return def;
+}
+
+ColliderDef moving(const Shape& shape, const Pose& pose) {
+  ColliderDef def;
+  def.shape = shape;
+  def.bodyPose = pose;
+  def.owner = 2;
+  return def;
+}
+
+/// Why the manifold in the world differs from a fresh narrowphase at the same poses, or empty.
+/// Every kept point must be a fresh point (depth within kDepthTolerance, position within the
+/// cache's distance, which is how far a reference-face anchor may trail), and the deepest depths
+/// must agree: a reused manifold may not hide penetration.
+std::string disagreement(const Manifold& world, const Manifold& fresh) {
+  const double angle = std::acos(std::clamp(world.normal.dot(fresh.normal), -1.0, 1.0));
+  if (angle > kNormalTolerance) {
+    return "normals " + std::to_string(angle) + " rad apart";
+  }
+  for (const ContactPoint& p : world.contacts()) {
+    bool found = false;
+    for (const ContactPoint& q : fresh.contacts()) {
+      found = found || ((p.position - q.position).norm() <= kPairCacheDistance &&
+                        std::abs(p.depth - q.depth) <= kDepthTolerance);
+    }
+    if (!found) {
+      return "point at depth " + std::to_string(p.depth) + " has no fresh counterpart";
+    }
+  }
+  if (std::abs(world.maxDepth() - fresh.maxDepth()) > kDepthTolerance) {
+    return "deepest " + std::to_string(world.maxDepth()) + " vs fresh " +
+           std::to_string(fresh.maxDepth());
+  }
+  return {};
+}
+
+struct Counts {
+  std::size_t reused = 0;
+  std::size_t built = 0;
+};
+
+/// Moves B along `path` (step -> pose) on A for `steps` updates, checking every manifold against
+/// a fresh narrowphase. Both colliders' shape frames are their body frames.
+Counts follow(const ColliderDef& a, const Shape& shapeB, const std::function<Pose(int)>& path,
+           int steps) {
+  CollisionWorld world;
+  const ColliderId idA = world.add(a);
+  const ColliderId idB = world.add(moving(shapeB, path(0)));
+  Counts run;
+  for (int step = 0; step < steps; ++step) {
+    const Pose pose = path(step);
+    world.setBodyPose(idB, pose);
+    world.update();
+    run.reused += world.pairCacheStats().reused;
+    run.built += world.pairCacheStats().narrowphase;
+    const std::optional<Manifold> fresh = collide(a.shape, a.bodyPose, shapeB, pose, kMargin);
+    const Manifold* m = world.findManifold(idA, idB);
+    EXPECT_EQ(m != nullptr, fresh.has_value()) << "step " << step;
+    if (m != nullptr && fresh) {
+      const std::string why = disagreement(*m, *fresh);
+      EXPECT_TRUE(why.empty()) << "step " << step << ": " << why;
+    }
+  }
+  return run;
+}
+
+TEST(CollisionPairCache, ASlowlyTurningAndTiltingBoxOnABoxAgreesWithTheNarrowphase) {
+  const ColliderDef floor = staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0)));
+  const Shape cube = Box{Vec3::Constant(0.5)};
+  // Yaw 0.3 mrad a step (a corner moves 0.2 mm) while it tips to 0.6 degrees about a slanted
+  // axis, so that corners rise and sink; the lowest corner 2 mm deep throughout.
+  const auto path = [&](int step) {
+    const Quat q = rotation(3e-4 * step, Vec3::UnitY()) *
+                   rotation(5e-5 * step, Vec3(1.0, 0.0, 0.3).normalized());
+    Pose pose = at(Vec3(0.1, 0.0, -0.05), q);
+    pose.position.y() = -lowestY(cube, pose) - 0.002;
+    return pose;
+  };
+  const Counts run = follow(floor, cube, path, 200);
+  EXPECT_GT(run.reused, 100u);  // the cache did serve this motion
+  EXPECT_GT(run.built, 10u);    // and rebuilt as the box turned
+}
+
+TEST(CollisionPairCache, AConeRollingOnItsRimAgreesWithTheNarrowphase) {
+  const ColliderDef floor = staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0)));
+  const Shape cone = Cone{0.4, 0.8};
+  // Tilted 0.3 rad onto its rim, the tilt swinging about the vertical so that the touching rim
+  // point runs round the rim; 1 mm deep.
+  const auto path = [&](int step) {
+    const Quat q = rotation(2e-4 * step, Vec3::UnitY()) * rotation(0.3, Vec3::UnitX());
+    Pose pose = at(Vec3(0.0, 0.0, 0.0), q);
+    pose.position.y() = -lowestY(cone, pose) - 0.001;
+    return pose;
+  };
+  const Counts run = follow(floor, cone, path, 300);
+  EXPECT_GT(run.reused, 100u);
+  EXPECT_GT(run.built, 10u);
+}
+
+TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
+  const ColliderDef block = staticBox(Vec3::Constant(0.5), at(Vec3::Zero()));
+  const double r = 0.25, sink = 0.001, speed = 2e-4;  // m, m, m a step
+  const Shape ball = Sphere{r};
+  // Along the top face to the edge at x = 0.5, then over it, pivoting about the edge; turning
+  // as it rolls.
+  const auto path = [&](int step) {
+    const double s = -0.02 + speed * step;
+    const double arm = r - sink;
+    Vec3 centre;
+    if (s <= 0.0) {
+      centre = Vec3(0.5 + s, 0.5 + arm, 0.0);
+    } else {
+      const double beta = s / arm;
+      centre = Vec3(0.5 + arm * std::sin(beta), 0.5 + arm * std::cos(beta), 0.0);
+    }
+    return at(centre, rotation(-(0.02 + speed * step) / r, Vec3::UnitZ()));
+  };
+  const Counts run = follow(block, ball, path, 600);  // 60 degrees over the edge
+  EXPECT_GT(run.reused, 100u);
+  EXPECT_GT(run.built, 100u);
+}
+
+class CollisionPairCacheTolerance : public ::testing::Test {
+protected:
+  void SetUp() override {
+    a = world.add(staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0))));
+    b = world.add(moving(cube, start));
+    world.update();
+    ASSERT_EQ(world.pairCacheStats().narrowphase, 1u);
+    ASSERT_NE(world.findManifold(a, b), nullptr);
+  }
+  // Puts the cube at `pose`, updates, and says whether the manifold was reused.
+  bool reusedAt(const Pose& pose) {
+    world.setBodyPose(b, pose);
+    world.update();
+    EXPECT_EQ(world.pairCacheStats().reused + world.pairCacheStats().narrowphase, 1u);
+    return world.pairCacheStats().reused == 1;
+  }
+  // The world's manifold is exactly what the narrowphase gives there.
+  void expectFresh(const Pose& pose) {
+    const std::optional<Manifold> fresh = collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)),
+                                                  cube, pose, world.settings().speculativeMargin);
+    const Manifold* m = world.findManifold(a, b);
+    ASSERT_TRUE(fresh && m);
+    ASSERT_EQ(m->pointCount, fresh->pointCount);
+    for (std::size_t i = 0; i < m->pointCount; ++i) {
+      EXPECT_EQ(m->points[i].depth, fresh->points[i].depth);
+      EXPECT_EQ(m->points[i].position, fresh->points[i].position);
+    }
+  }
+
+  const Shape cube = Box{Vec3::Constant(0.5)};
+  const Pose start = at(Vec3(0.0, 0.499, 0.0));
+  CollisionWorld world;
+  ColliderId a = 0, b = 0;
+};
+
+TEST_F(CollisionPairCacheTolerance, ASlideWithinTheToleranceIsReusedAndPastItIsRebuilt) {
+  EXPECT_TRUE(reusedAt(at(start.position + Vec3(0.9 * kPairCacheDistance, 0.0, 0.0))));
+  // Measured from where it was built, not from the last step.
+  const Pose past = at(start.position + Vec3(1.1 * kPairCacheDistance, 0.0, 0.0));
+  EXPECT_FALSE(reusedAt(past));
+  expectFresh(past);
+  // Built again there, so the next small move is measured from there.
+  EXPECT_TRUE(reusedAt(at(past.position + Vec3(0.0, 0.0, 0.5 * kPairCacheDistance))));
+}
+
+TEST_F(CollisionPairCacheTolerance, ATurnIsMeasuredAtTheShapesFarthestPoint) {
+  // 0.8 mrad about the cube's centre moves its corners (0.87 m out) by 0.7 mm: reused; 1.5 mrad
+  // moves them 1.3 mm although the centre stays: rebuilt.
+  EXPECT_TRUE(reusedAt(at(start.position, rotation(8e-4, Vec3::UnitY()))));
+  const Pose turned = at(start.position, rotation(1.5e-3, Vec3::UnitY()));
+  EXPECT_FALSE(reusedAt(turned));
+  expectFresh(turned);
+}
+
+TEST_F(CollisionPairCacheTolerance, AChangedMarginRebuilds) {
+  CollisionSettings wider = world.settings();
+  wider.speculativeMargin = 0.03;
+  world.setSettings(wider);
+  EXPECT_FALSE(reusedAt(start));
+  expectFresh(start);
+  EXPECT_TRUE(reusedAt(start));
+}
+
+TEST_F(CollisionPairCacheTolerance, APointLeavingTheMarginIsDroppedAndLeavingItWhollyRebuilds) {
+  // Tipped so that its low edge is 1 mm deep and its high edge 19.5 mm up, inside the margin.
+  Pose tipped = at(Vec3::Zero(), rotation(std::asin(0.0205), Vec3::UnitZ()));
+  tipped.position.y() = -lowestY(cube, tipped) - 0.001;
+  EXPECT_FALSE(reusedAt(tipped));
+  ASSERT_EQ(world.findManifold(a, b)->pointCount, 4u);
+  // 0.8 mm higher the high edge is past the margin: reused, with the low edge's two points.
+  const Pose lifted = at(tipped.position + Vec3(0.0, 8e-4, 0.0), tipped.orientation);
+  EXPECT_TRUE(reusedAt(lifted));
+  const Manifold& m = *world.findManifold(a, b);
+  ASSERT_EQ(m.pointCount, 2u);
+  for (const ContactPoint& p : m.contacts()) {
+    EXPECT_NEAR(p.depth, 2e-4, 1e-9);
+  }
+  const std::optional<Manifold> fresh = collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)),
+                                                cube, lifted, kMargin);
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(fresh->pointCount, 2u);
+  // Lifted clear of the margin: no point is left, and the narrowphase finds the pair apart.
+  world.setBodyPose(b, at(tipped.position + Vec3(0.0, 0.03, 0.0), tipped.orientation));
+  world.update();
+  EXPECT_EQ(world.pairCacheStats().reused, 0u);
+  EXPECT_EQ(world.findManifold(a, b), nullptr);
+}
+
+TEST_F(CollisionPairCacheTolerance, TheBuildPoseSurvivesARollback) {
+  ContactState saved;
+  world.saveContactState(saved);
+  ASSERT_TRUE(saved.manifolds.at(0).build.valid);
+  const Pose near = at(start.position + Vec3(5e-4, 0.0, 0.0));
+  EXPECT_TRUE(reusedAt(near));
+  const Manifold first = *world.findManifold(a, b);
+  world.restoreContactState(saved);
+  EXPECT_TRUE(reusedAt(near));
+  const Manifold again = *world.findManifold(a, b);
+  ASSERT_EQ(first.pointCount, again.pointCount);
+  for (std::size_t i = 0; i < first.pointCount; ++i) {
+    EXPECT_EQ(first.points[i].position, again.points[i].position);
+    EXPECT_EQ(first.points[i].depth, again.points[i].depth);
+    EXPECT_EQ(first.points[i].id, again.points[i].id);
+  }
+  // And through a whole export and import.
+  CollisionWorld copy;
+  copy.importState(world.exportState());
+  EXPECT_TRUE(copy.manifolds().at(0).build.valid);
+}
+
+TEST(CollisionPairCache, PersistenceCarriesIdsAndImpulsesThroughReuse) {
+  CollisionWorld world;
+  const ColliderId a = world.add(staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0))));
+  const ColliderId b = world.add(moving(Box{Vec3::Constant(0.5)}, at(Vec3(0.0, 0.499, 0.0))));
+  world.update();
+  for (ContactPoint& p : world.findManifold(a, b)->contacts()) {
+    p.normalImpulse = 1.0 + p.id;
+  }
+  world.setBodyPose(b, at(Vec3(2e-4, 0.499, 0.0)));
+  world.update();
+  ASSERT_EQ(world.pairCacheStats().reused, 1u);
+  EXPECT_EQ(world.persistEvents().size(), 1u);
+  EXPECT_TRUE(world.beginEvents().empty());
+  const Manifold& m = *world.findManifold(a, b);
+  ASSERT_EQ(m.pointCount, 4u);
+  for (const ContactPoint& p : m.contacts()) {
+    EXPECT_EQ(p.age, 1u);
+    EXPECT_EQ(p.normalImpulse, 1.0 + p.id);
+  }
+}
+
+TEST(CollisionPairCache, ASeparatedCandidateSkipsTheNarrowphaseOnlyWhenClearlyApart) {
+  // Boxes turned 45 degrees: their world boxes overlap, the cubes are 3 cm apart.
+  CollisionWorld world;
+  const Quat turn = rotation(degrees(45.0), Vec3::UnitY());
+  world.add(staticBox(Vec3::Constant(0.5), at(Vec3::Zero(), turn)));
+  const double apart = 1.0 + 0.03;  // centre distance along the diagonal face normal
+  const ColliderId b = world.add(moving(Box{Vec3::Constant(0.5)},
+                                        at(turn * Vec3(apart, 0.0, 0.0) + Vec3(0.0, 0.2, 0.0), turn)));
+  world.update();
+  ASSERT_EQ(world.candidatePairs().size(), 1u);
+  EXPECT_EQ(world.pairCacheStats().separated, 1u);
+  EXPECT_TRUE(world.manifolds().empty());
+  // 1.5 cm apart, inside the 2 cm margin: the narrowphase runs and reports it.
+  world.setBodyPose(b, at(turn * Vec3(1.015, 0.0, 0.0) + Vec3(0.0, 0.2, 0.0), turn));
+  world.update();
+  EXPECT_EQ(world.pairCacheStats().separated, 0u);
+  EXPECT_EQ(world.pairCacheStats().narrowphase, 1u);
+  ASSERT_EQ(world.manifolds().size(), 1u);
+  EXPECT_NEAR(world.manifolds()[0].maxDepth(), -0.015, 1e-6);
+}
+
+}  // namespace
+}  // namespace tumble::collision::test
