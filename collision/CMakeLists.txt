@@ -2,6 +2,7 @@ find_package(fcl 0.7 REQUIRED)
 
 add_library(tumble_collision
   src/aabb.cpp
+  src/broadphase.cpp
   src/collision_world.cpp
   src/collision_world_state.cpp
   src/fcl_adapter.cpp

@@ -31,8 +31,9 @@ void CollisionWorld::setSettings(const CollisionSettings& settings) {
   const bool marginChanged = settings.speculativeMargin != m_settings.speculativeMargin;
   m_settings = settings;
   if (marginChanged) {
+    // Cheap: a box that stays inside its fat box leaves the broadphase's pairs as they are.
     for (const auto& [id, c] : m_impl->colliders) {
-      m_impl->broadphase.move(id, c.worldPose, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+      m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
     }
   }
 }
@@ -51,16 +52,21 @@ ColliderId CollisionWorld::add(const ColliderDef& def) {
   c.shape = def.shape;
   c.localPose = detail::checkedPose(def.localPose, "collider.local_pose");
   const Pose body = detail::checkedPose(def.bodyPose, "collider.body_pose");
-  c.worldPose = body * c.localPose;
-  c.aabb = computeAabb(c.shape, c.worldPose);
+  c.place(body * c.localPose);
   c.owner = def.owner;
   c.isStatic = def.isStatic;
   c.group = def.group;
   c.mask = def.mask;
   Impl::setShapeFields(c, m_impl->shapes);
-  const ColliderId id = m_impl->nextId++;
-  m_impl->broadphase.add(id, c.fcl, c.worldPose, Impl::broadphaseBox(c, m_settings.speculativeMargin));
-  m_impl->colliders.emplace(id, std::move(c));
+  const ColliderId id = m_impl->nextId;
+  const auto it = m_impl->colliders.emplace(id, std::move(c)).first;
+  try {
+    m_impl->addProxy(id, it->second, m_settings.speculativeMargin);
+  } catch (...) {
+    m_impl->colliders.erase(it);
+    throw;
+  }
+  ++m_impl->nextId;
   return id;
 }
 
@@ -73,9 +79,8 @@ void CollisionWorld::remove(ColliderId id) {
 void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
   Collider& c = m_impl->find(id, "collider");
   const Pose body = detail::checkedPose(bodyPose, "body_pose");
-  c.worldPose = body * c.localPose;
-  c.aabb = computeAabb(c.shape, c.worldPose);
-  m_impl->broadphase.move(id, c.worldPose, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+  c.place(body * c.localPose);
+  m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
 }
 
 Aabb CollisionWorld::worldAabb(ColliderId id) const {
@@ -99,40 +104,28 @@ Manifold* CollisionWorld::findManifold(ColliderId a, ColliderId b) {
 
 void CollisionWorld::update() {
   Impl& impl = *m_impl;
-  // Broadphase: one refit for every pose written since the last update.
-  impl.broadphase.update();
-  impl.rawPairs.clear();
   m_budget = {};
-  m_budget.pairsLimited = impl.broadphase.collectPairs(
-      [&](ColliderId a, ColliderId b) {
-        const Collider& ca = impl.colliders.at(a);
-        const Collider& cb = impl.colliders.at(b);
-        if (ca.isStatic && cb.isStatic) {
-          return false;
-        }
-        if (ca.owner == cb.owner) {
-          return false;
-        }
-        return (ca.group & cb.mask) != 0 && (cb.group & ca.mask) != 0;
-      },
-      kMaxCandidatePairs, impl.rawPairs);
-  std::sort(impl.rawPairs.begin(), impl.rawPairs.end());
-  impl.rawPairs.erase(std::unique(impl.rawPairs.begin(), impl.rawPairs.end()), impl.rawPairs.end());
+  // Sorted by (a, b) and filtered by owner, static and groups already.
+  m_budget.pairsLimited = impl.broadphase.pairs(kMaxCandidatePairs, impl.rawPairs);
 
   m_candidates.clear();
   m_cacheStats = {};
   std::vector<Manifold>& fresh = impl.spareManifolds;
   fresh.clear();
   fresh.reserve(impl.rawPairs.size());  // every manifold comes from one candidate pair
+  std::vector<bool>& reused = impl.reusedManifolds;
+  reused.clear();
   const double margin = m_settings.speculativeMargin;
   std::size_t previous = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
-  for (const auto& [idA, idB] : impl.rawPairs) {
+  for (const detail::Broadphase::Pair& pair : impl.rawPairs) {
     if (fresh.size() == kMaxManifolds) {
       m_budget.manifoldsLimited = true;
       break;
     }
-    const Collider& ca = impl.colliders.at(idA);
-    const Collider& cb = impl.colliders.at(idB);
+    const ColliderId idA = pair.a;
+    const ColliderId idB = pair.b;
+    const Collider& ca = *pair.colliderA;
+    const Collider& cb = *pair.colliderB;
     m_candidates.push_back({idA, idB, ca.owner, cb.owner});
     while (previous < m_manifolds.size() &&
            std::pair{m_manifolds[previous].a, m_manifolds[previous].b} < std::pair{idA, idB}) {
@@ -140,10 +133,10 @@ void CollisionWorld::update() {
     }
     if (previous < m_manifolds.size() && m_manifolds[previous].a == idA &&
         m_manifolds[previous].b == idB) {
-      Manifold& reused = fresh.emplace_back();
-      if (detail::refreshFromCache(m_manifolds[previous], ca.cacheGeometry(), cb.cacheGeometry(),
-                                   margin, reused)) {
+      Manifold& refreshed = fresh.emplace_back();
+      if (detail::refreshFromCache(m_manifolds[previous], ca.cache, cb.cache, margin, refreshed)) {
         ++m_cacheStats.reused;
+        reused.push_back(true);
         continue;
       }
       fresh.pop_back();
@@ -170,6 +163,7 @@ void CollisionWorld::update() {
     }
     detail::recordBuild(*m, ca.worldPose, cb.worldPose, margin);
     fresh.push_back(*m);
+    reused.push_back(false);
   }
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
@@ -179,12 +173,17 @@ void CollisionWorld::update() {
   auto key = [](const Manifold& m) { return std::pair{m.a, m.b}; };
   auto event = [](const Manifold& m) { return ContactPair{m.a, m.b, m.ownerA, m.ownerB}; };
   std::size_t old = 0;
-  for (Manifold& m : fresh) {
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    Manifold& m = fresh[i];
     while (old < m_manifolds.size() && key(m_manifolds[old]) < key(m)) {
       m_end.push_back(event(m_manifolds[old++]));
     }
     if (old < m_manifolds.size() && key(m_manifolds[old]) == key(m)) {
-      detail::matchManifold(m_manifolds[old++], m, m_settings);
+      // A reused manifold's points are the old ones: refreshFromCache carried them over.
+      if (!reused[i]) {
+        detail::matchManifold(m_manifolds[old], m, m_settings);
+      }
+      ++old;
       m_persist.push_back(event(m));
     } else {
       m_begin.push_back(event(m));

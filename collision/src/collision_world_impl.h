@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "broadphase.h"
 #include "fcl_adapter.h"
 #include "pair_cache.h"
 #include "tumble/collision/collision_world.h"
@@ -25,10 +26,14 @@ struct Collider {
   std::uint32_t group = 1;
   std::uint32_t mask = kAllGroups;
   FclShapePtr fcl;
-  double reach = 0.0;  ///< m, shapeReach(shape), for the pair cache
-  double size = 0.0;   ///< m, shapeSize(shape), for the pair cache
+  CacheGeometry cache;  ///< the pose again, in the form the pair cache reads
 
-  CacheGeometry cacheGeometry() const { return {localPose, worldPose, reach, size}; }
+  /// Sets the world pose and what follows from it.
+  void place(const Pose& world) {
+    worldPose = world;
+    aabb = computeAabb(shape, worldPose);
+    cache.place(localPose, worldPose);
+  }
 };
 
 inline void checkSettings(const CollisionSettings& s) {
@@ -44,18 +49,20 @@ struct CollisionWorld::Impl {
 
   std::map<ColliderId, Collider> colliders;  // ordered, so every walk over it is deterministic
   detail::FclShapeCache shapes;
-  detail::FclBroadphase broadphase;
+  detail::Broadphase broadphase;
   ColliderId nextId = 1;
-  std::vector<std::pair<ColliderId, ColliderId>> rawPairs;
+  std::vector<detail::Broadphase::Pair> rawPairs;
   /// The previous update's manifold storage, reused so that a pile of a thousand bodies does not
   /// reallocate (and copy) its manifolds every step.
   std::vector<Manifold> spareManifolds;
+  /// Per manifold of the update in progress: whether the pair cache refreshed it.
+  std::vector<bool> reusedManifolds;
 
   /// The shape-derived fields of a collider whose shape is set.
   static void setShapeFields(Collider& c, detail::FclShapeCache& shapes) {
     c.fcl = shapes.get(c.shape);
-    c.reach = detail::shapeReach(c.shape);
-    c.size = detail::shapeSize(c.shape);
+    c.cache.reach = detail::shapeReach(c.shape);
+    c.cache.size = detail::shapeSize(c.shape);
   }
 
   Collider& find(ColliderId id, const char* field) {
@@ -64,6 +71,11 @@ struct CollisionWorld::Impl {
       tumble::detail::throwField(field, id, "no such collider");
     }
     return it->second;
+  }
+
+  /// Registers `c`, already in `colliders` (whose nodes do not move), with the broadphase.
+  void addProxy(ColliderId id, const Collider& c, double margin) {
+    broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
   }
 
   /// Each box grows by half the margin, so boxes overlap exactly when their gap is <= margin.

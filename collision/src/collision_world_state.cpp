@@ -185,15 +185,14 @@ void CollisionWorld::importState(const CollisionState& state) {
     Impl::Collider c;
     c.shape = record.shape;
     c.localPose = record.localPose;
-    c.worldPose = record.worldPose;
-    c.aabb = computeAabb(c.shape, c.worldPose);
+    c.place(record.worldPose);
     c.owner = record.owner;
     c.isStatic = record.isStatic;
     c.group = record.group;
     c.mask = record.mask;
     Impl::setShapeFields(c, fresh->shapes);
-    fresh->broadphase.add(record.id, c.fcl, c.worldPose, Impl::broadphaseBox(c, margin));
-    fresh->colliders.emplace(record.id, std::move(c));
+    const auto it = fresh->colliders.emplace(record.id, std::move(c)).first;
+    fresh->addProxy(record.id, it->second, margin);
   }
   std::vector<Manifold> manifolds(state.contacts.manifolds);
   std::vector<ContactPair> candidates(state.contacts.candidates);

@@ -20,10 +20,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <unordered_map>
 #include <variant>
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -200,98 +198,6 @@ std::optional<FclContact> fclContact(const FclShape& a, const Pose& poseA, const
     return gapContact(a, tfA, b, tfB, poseA, poseB, margin);
   }
   return std::nullopt;
-}
-
-namespace {
-
-/// An FCL object whose world AABB Tumble sets itself (inflated by the margin), and which knows
-/// its collider id.
-class BroadphaseObject : public fcl::CollisionObjectd {
-public:
-  BroadphaseObject(ColliderId id, const FclShapePtr& shape)
-      : fcl::CollisionObjectd(shape->geometry), id(id), shape(shape) {}
-
-  void place(const Pose& pose, const Aabb& box) {
-    setTransform(shape->transform(pose));
-    aabb.min_ = box.min;
-    aabb.max_ = box.max;
-  }
-
-  ColliderId id;
-  FclShapePtr shape;
-};
-
-struct PairCollector {
-  const std::function<bool(ColliderId, ColliderId)>* accept;
-  std::vector<std::pair<ColliderId, ColliderId>>* out;
-  std::size_t limit;
-  bool stopped = false;
-};
-
-bool collectPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
-  auto* collector = static_cast<PairCollector*>(data);
-  ColliderId a = static_cast<BroadphaseObject*>(o1)->id;
-  ColliderId b = static_cast<BroadphaseObject*>(o2)->id;
-  if (b < a) {
-    std::swap(a, b);
-  }
-  if ((*collector->accept)(a, b)) {
-    collector->out->emplace_back(a, b);
-  }
-  // Returning true ends FCL's traversal: a heap of bodies at one point has n^2 / 2 pairs.
-  collector->stopped = collector->out->size() >= collector->limit;
-  return collector->stopped;
-}
-
-}  // namespace
-
-struct FclBroadphase::Impl {
-  fcl::DynamicAABBTreeCollisionManagerd manager;
-  // Looked up by id only, never iterated, so the hash order cannot reach any output.
-  std::unordered_map<ColliderId, std::unique_ptr<BroadphaseObject>> objects;
-};
-
-FclBroadphase::FclBroadphase() : m_impl(std::make_unique<Impl>()) {}
-FclBroadphase::~FclBroadphase() {
-  m_impl->manager.clear();
-}
-
-void FclBroadphase::add(ColliderId id, const FclShapePtr& shape, const Pose& pose,
-                        const Aabb& box) {
-  auto object = std::make_unique<BroadphaseObject>(id, shape);
-  object->place(pose, box);
-  m_impl->manager.registerObject(object.get());
-  m_impl->objects.emplace(id, std::move(object));
-}
-
-void FclBroadphase::remove(ColliderId id) {
-  auto it = m_impl->objects.find(id);
-  if (it == m_impl->objects.end()) {
-    return;
-  }
-  m_impl->manager.unregisterObject(it->second.get());
-  m_impl->objects.erase(it);
-}
-
-void FclBroadphase::move(ColliderId id, const Pose& pose, const Aabb& box) {
-  auto it = m_impl->objects.find(id);
-  if (it != m_impl->objects.end()) {
-    it->second->place(pose, box);
-  }
-}
-
-void FclBroadphase::update() {
-  m_impl->manager.update();
-}
-
-bool FclBroadphase::collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept,
-                                 std::size_t limit,
-                                 std::vector<std::pair<ColliderId, ColliderId>>& out) const {
-  if (limit == 0) return true;
-  const std::size_t room = std::numeric_limits<std::size_t>::max() - out.size();
-  PairCollector collector{&accept, &out, limit < room ? out.size() + limit : std::size_t(-1)};
-  m_impl->manager.collide(&collector, collectPair);
-  return collector.stopped;
 }
 
 }  // namespace tumble::collision::detail

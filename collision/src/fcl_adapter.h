@@ -3,7 +3,6 @@
 // of the library sees Tumble types only. Frames here are Tumble's (cone along +y).
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -42,32 +41,5 @@ struct FclContact {
 /// `margin` (FCL signed distance with libccd). `poseA`, `poseB` are the shapes' own frames.
 std::optional<FclContact> fclContact(const FclShape& a, const Pose& poseA, const FclShape& b,
                                      const Pose& poseB, double margin);
-
-/// FCL's dynamic AABB tree over the colliders. AABBs are given from outside (already inflated
-/// by the margin), so the tree's pairs are exactly the pairs of overlapping given boxes.
-class FclBroadphase {
-public:
-  FclBroadphase();
-  ~FclBroadphase();
-  FclBroadphase(const FclBroadphase&) = delete;
-  FclBroadphase& operator=(const FclBroadphase&) = delete;
-
-  void add(ColliderId id, const FclShapePtr& shape, const Pose& pose, const Aabb& box);
-  void remove(ColliderId id);
-  /// Writes the pose and box; the tree itself is refitted by update().
-  void move(ColliderId id, const Pose& pose, const Aabb& box);
-  /// One refit of the whole tree: FCL's per-object update is far slower.
-  void update();
-  /// Appends every pair of overlapping boxes that `accept` lets through, each once, a < b,
-  /// in FCL's traversal order (the caller sorts), stopping after `limit` of them. Returns
-  /// whether it stopped there (more pairs may exist). The traversal order depends only on the
-  /// tree's history, so the pairs kept are the same on every run.
-  bool collectPairs(const std::function<bool(ColliderId, ColliderId)>& accept, std::size_t limit,
-                    std::vector<std::pair<ColliderId, ColliderId>>& out) const;
-
-private:
-  struct Impl;
-  std::unique_ptr<Impl> m_impl;
-};
 
 }  // namespace tumble::collision::detail

@@ -8,6 +8,14 @@
 
 namespace tumble::collision::detail {
 
+void CacheGeometry::place(const Pose& local, const Pose& world) {
+  worldPose = world;
+  worldRotation = world.orientation.toRotationMatrix();
+  const Pose body = world * local.inverse();
+  bodyRotation = body.orientation.toRotationMatrix();
+  bodyPosition = body.position;
+}
+
 double shapeReach(const Shape& shape) {
   if (const auto* s = std::get_if<Sphere>(&shape)) {
     return s->radius;
@@ -86,7 +94,7 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     return false;
   }
 
-  const Vec3 normal = (a.worldPose.orientation * build.normalInA).normalized();
+  const Vec3 normal = (a.worldRotation * build.normalInA).normalized();
   out.a = cached.a;
   out.b = cached.b;
   out.ownerA = cached.ownerA;
@@ -99,8 +107,8 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
   // it by more than the pose allows no longer faces the other surface.
   const double slideLimit = 2.0 * tolerance + angle * longest;
   for (const ContactPoint& p : cached.contacts()) {
-    const Vec3 onA = a.worldPose.transformPoint(a.localPose.inverseTransformPoint(p.localA));
-    const Vec3 onB = b.worldPose.transformPoint(b.localPose.inverseTransformPoint(p.localB));
+    const Vec3 onA = a.bodyRotation * p.localA + a.bodyPosition;
+    const Vec3 onB = b.bodyRotation * p.localB + b.bodyPosition;
     const Vec3 gap = onA - onB;
     const double depth = gap.dot(normal);
     if (depth < -margin || (gap - depth * normal).norm() > slideLimit) {
@@ -110,6 +118,9 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     q = p;
     q.position = 0.5 * (onA + onB);
     q.depth = depth;
+    q.age = p.age + 1;
+    const Vec3 friction = p.tangentImpulse[0] * cached.tangent1 + p.tangentImpulse[1] * cached.tangent2;
+    q.tangentImpulse = {friction.dot(out.tangent1), friction.dot(out.tangent2)};
   }
   return out.pointCount > 0;
 }

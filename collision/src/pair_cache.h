@@ -7,17 +7,22 @@
 
 namespace tumble::collision::detail {
 
-/// What the cache test needs of one collider.
+/// What the cache test needs of one collider, worked out once per pose.
 struct CacheGeometry {
-  Pose localPose;  ///< the shape's frame in its body's frame (the anchors are in the body's)
-  Pose worldPose;  ///< the shape's frame in the world
-  double reach;    ///< m, the farthest point of the shape from its frame's origin
-  double size;     ///< m, the smallest radius, half extent or half height of the shape
+  Pose worldPose;                        ///< the shape's frame in the world
+  Mat3 worldRotation = Mat3::Identity(); ///< worldPose's rotation
+  Mat3 bodyRotation = Mat3::Identity();  ///< the body's frame in the world (the anchors are in it)
+  Vec3 bodyPosition = Vec3::Zero();      ///< m
+  double reach = 0.0;  ///< m, the farthest point of the shape from its frame's origin
+  double size = 0.0;   ///< m, the smallest radius, half extent or half height of the shape
+
+  /// Sets the pose fields for a shape at `world` whose frame is `local` in its body's frame.
+  void place(const Pose& local, const Pose& world);
 };
 
-/// m: `reach` for cacheGeometry.
+/// m: CacheGeometry::reach.
 double shapeReach(const Shape& shape);
-/// m: `size` for cacheGeometry.
+/// m: CacheGeometry::size.
 double shapeSize(const Shape& shape);
 
 /// m: how far any point of one collider may have moved relative to the other before the pair's
@@ -30,8 +35,8 @@ void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double mar
 /// The manifold `cached` (of the previous update, anchors in the bodies' frames) refreshed to the
 /// colliders' current poses into `out`, when its build pose is near enough and at least one point
 /// is still within the margin. False when the narrowphase must run instead; `out` is then
-/// unspecified. Ids, ages and impulses are copied; persistence matching runs afterwards as for a
-/// fresh manifold.
+/// unspecified. Ids and impulses are carried over (ages counted, friction turned into the
+/// new tangents) as matching would carry them, since every point is its old self.
 bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
                       double margin, Manifold& out);
 

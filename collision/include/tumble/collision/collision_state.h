@@ -1,6 +1,6 @@
 #pragma once
 // A collision world's state as plain values, so that the engine can undo a refused step and save
-// or restore a whole world. Everything a later update() reads is here; the FCL tree is not, since
+// or restore a whole world. Everything a later update() reads is here; the broadphase is not, since
 // it is rebuilt from the colliders and the sorted pair list does not depend on its shape.
 
 #include <cstdint>

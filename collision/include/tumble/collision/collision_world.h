@@ -2,7 +2,7 @@
 // The collision world the engine drives once per step:
 //
 //   setBodyPose(...) for every moved collider, then update():
-//     broadphase (FCL AABB tree, one refit)  -> candidate pairs sorted by id
+//     broadphase (kept fat-box pairs)        -> candidate pairs sorted by id
 //     pair cache (a pair that hardly moved)  -> last step's points refreshed from their anchors
 //     narrowphase (FCL normal and depth)     -> features clipped into <= 4 points
 //     persistence (match to last step)       -> ids and impulses carried, events recorded

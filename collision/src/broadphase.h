@@ -1,0 +1,83 @@
+#pragma once
+// The broadphase: every pair of colliders whose margin-grown boxes overlap, sorted by id.
+//
+// Each proxy keeps, besides the box it was last given, a fat box grown by a motion allowance.
+// The fat boxes' overlapping pairs are kept from update to update and swept again only when a
+// box left its fat box (or a proxy came or went); each update filters them with the given boxes,
+// so the pairs reported are exactly the pairs of overlapping given boxes, while a resting pile
+// costs one box test per kept pair.
+
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "tumble/collision/aabb.h"
+#include "tumble/collision/manifold.h"
+
+namespace tumble::collision::detail {
+
+struct Collider;
+
+/// m: how far a box may move past where its fat box was made before the fat box is made again.
+inline constexpr double kFatAllowance = 0.02;
+
+/// Which pairs the broadphase never reports: static with static, one owner, groups and masks.
+struct ProxyFilter {
+  std::uint64_t owner = 0;
+  bool isStatic = false;
+  std::uint32_t group = 1;
+  std::uint32_t mask = 0xFFFFFFFFu;
+};
+
+class Broadphase {
+public:
+  struct Pair {
+    ColliderId a;  ///< the lower id
+    ColliderId b;
+    const Collider* colliderA;
+    const Collider* colliderB;
+  };
+
+  /// `collider` is handed back with the pairs; it must outlive the proxy.
+  void add(ColliderId id, const Collider* collider, const ProxyFilter& filter, const Aabb& box);
+  void remove(ColliderId id);
+  /// The proxy's box becomes `box`; its fat box only when `box` left it.
+  void move(ColliderId id, const Aabb& box);
+
+  /// Replaces `out` with every pair of overlapping boxes the filters let through, sorted by
+  /// (a, b), each once, stopping at `limit` of them. Returns whether it stopped there (more
+  /// pairs may exist); which pairs are kept then depends only on the boxes.
+  bool pairs(std::size_t limit, std::vector<Pair>& out);
+
+private:
+  struct Proxy {
+    ColliderId id = 0;
+    const Collider* collider = nullptr;
+    ProxyFilter filter;
+    Aabb box;
+    Aabb fat;
+    bool alive = false;
+  };
+  struct FatPair {
+    ColliderId a;
+    ColliderId b;
+    std::uint32_t proxyA;
+    std::uint32_t proxyB;
+  };
+
+  /// Sweeps all proxies' fat boxes (or given boxes, with `useFat` false) along x; false when
+  /// more than `limit` pairs were found (`out` then holds `limit`).
+  bool sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out);
+  bool accepts(const Proxy& x, const Proxy& y) const;
+
+  std::vector<Proxy> m_proxies;
+  std::vector<std::uint32_t> m_free;
+  // Looked up by id only, never iterated, so its hash order cannot reach any output.
+  std::unordered_map<ColliderId, std::uint32_t> m_index;
+  std::vector<std::uint32_t> m_order;  // live proxies by fat box min x, reused between sweeps
+  std::vector<FatPair> m_fatPairs;     // sorted by (a, b)
+  bool m_fatPairsValid = false;
+};
+
+}  // namespace tumble::collision::detail
