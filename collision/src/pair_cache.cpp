@@ -73,9 +73,8 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     return false;
   }
   const double tolerance = pairCacheTolerance(a.size, b.size, margin);
-  const Pose relative = a.worldPose.inverse() * b.worldPose;
-  const double angle =
-      rotationAngle(build.relativePose.orientation.conjugate() * relative.orientation);
+  const Quat turn = a.worldPose.orientation.conjugate() * b.worldPose.orientation;
+  const double angle = rotationAngle(build.relativePose.orientation.conjugate() * turn);
   if (!(angle <= kPairCacheAngle)) {
     return false;
   }
@@ -83,15 +82,20 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
   // times B's reach; or A's origin seen from B plus the turn times A's reach, plus what turning
   // the frame does to the gap vector between the anchors (at most margin plus depth long). The
   // second is the tight one when A is a small body on a large one.
+  const Vec3 centres = b.worldPose.position - a.worldPose.position;
+  const Vec3 originB = a.worldRotation.transpose() * centres;
+  const double movedB = (originB - build.relativePose.position).norm() + angle * b.reach;
   double longest = margin;
   for (const ContactPoint& p : cached.contacts()) {
     longest = std::max(longest, margin + std::abs(p.depth));
   }
-  const double movedB = (relative.position - build.relativePose.position).norm() + angle * b.reach;
-  const double movedA = (inverseOrigin(relative) - inverseOrigin(build.relativePose)).norm() +
-                        angle * (a.reach + longest);
-  if (!(std::min(movedA, movedB) <= tolerance)) {
-    return false;
+  if (!(movedB <= tolerance)) {
+    const Vec3 originA = b.worldRotation.transpose() * -centres;
+    const double movedA =
+        (originA - inverseOrigin(build.relativePose)).norm() + angle * (a.reach + longest);
+    if (!(movedA <= tolerance)) {
+      return false;
+    }
   }
 
   const Vec3 normal = (a.worldRotation * build.normalInA).normalized();
@@ -100,7 +104,13 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
   out.ownerA = cached.ownerA;
   out.ownerB = cached.ownerB;
   out.normal = normal;
-  tangentBasis(normal, out.tangent1, out.tangent2);
+  if (normal == cached.normal) {
+    // A resting on a static A, for one: the tangents are a function of the normal alone.
+    out.tangent1 = cached.tangent1;
+    out.tangent2 = cached.tangent2;
+  } else {
+    tangentBasis(normal, out.tangent1, out.tangent2);
+  }
   out.build = build;
   out.pointCount = 0;
   // A freshly built point has its anchors on one line along the normal; one that drifted across

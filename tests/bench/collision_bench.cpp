@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "broadphase.h"
 #include "fcl_adapter.h"
 #include "manifold_build.h"
 #include "manifold_match.h"
@@ -125,25 +126,27 @@ Scatter scatter(int count, unsigned seed) {
   return s;
 }
 
+// Distinct owners, no statics: every overlapping pair is reported.
+detail::ProxyFilter ownFilter(int i) { return {static_cast<std::uint64_t>(i + 1), false, 1u, kAllGroups}; }
+
 void broadphaseUpdate(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const Scatter s = scatter(count, 7);
-  detail::FclBroadphase broadphase;
-  detail::FclShapeCache shapes;
+  detail::Broadphase broadphase;
   for (int i = 0; i < count; ++i) {
-    broadphase.add(static_cast<ColliderId>(i + 1), shapes.get(s.shapes[i]), s.poses[i],
+    broadphase.add(static_cast<ColliderId>(i + 1), nullptr, ownFilter(i),
                    computeAabb(s.shapes[i], s.poses[i]).inflated(0.01));
   }
-  broadphase.update();
+  std::vector<detail::Broadphase::Pair> pairs;
+  broadphase.pairs(std::numeric_limits<std::size_t>::max(), pairs);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.005, 0.005);
   for (auto _ : state) {
     for (int i = 0; i < count; ++i) {
       Pose p = s.poses[i];
       p.position += Vec3(jitter(rng), jitter(rng), jitter(rng));
-      broadphase.move(static_cast<ColliderId>(i + 1), p, computeAabb(s.shapes[i], p).inflated(0.01));
+      broadphase.move(static_cast<ColliderId>(i + 1), computeAabb(s.shapes[i], p).inflated(0.01));
     }
-    broadphase.update();
   }
   state.counters["bodies"] = count;
 }
@@ -152,19 +155,14 @@ BENCHMARK(broadphaseUpdate)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond
 void broadphasePairs(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const Scatter s = scatter(count, 7);
-  detail::FclBroadphase broadphase;
-  detail::FclShapeCache shapes;
+  detail::Broadphase broadphase;
   for (int i = 0; i < count; ++i) {
-    broadphase.add(static_cast<ColliderId>(i + 1), shapes.get(s.shapes[i]), s.poses[i],
+    broadphase.add(static_cast<ColliderId>(i + 1), nullptr, ownFilter(i),
                    computeAabb(s.shapes[i], s.poses[i]).inflated(0.01));
   }
-  broadphase.update();
-  std::vector<std::pair<ColliderId, ColliderId>> pairs;
-  const std::function<bool(ColliderId, ColliderId)> accept = [](ColliderId, ColliderId) { return true; };
+  std::vector<detail::Broadphase::Pair> pairs;
   for (auto _ : state) {
-    pairs.clear();
-    broadphase.collectPairs(accept, std::numeric_limits<std::size_t>::max(), pairs);
-    std::sort(pairs.begin(), pairs.end());
+    broadphase.pairs(std::numeric_limits<std::size_t>::max(), pairs);
     benchmark::DoNotOptimize(pairs.data());
   }
   state.counters["bodies"] = count;
