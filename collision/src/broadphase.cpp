@@ -17,14 +17,16 @@ void Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter&
   std::uint32_t slot;
   if (m_free.empty()) {
     slot = static_cast<std::uint32_t>(m_proxies.size());
-    m_proxies.emplace_back();
+    m_proxies.emplace_back();  // not dirty
   } else {
     slot = m_free.back();
     m_free.pop_back();
   }
-  m_proxies[slot] = {id, collider, filter, box, box.inflated(kFatAllowance), true};
+  // A slot emptied since the last update is still listed as dirty; it stays listed once.
+  const bool listed = m_proxies[slot].dirty;
+  m_proxies[slot] = {id, collider, filter, box, box.inflated(kFatAllowance), true, listed};
   m_index[id] = slot;
-  m_fatPairsValid = false;
+  markDirty(slot);
 }
 
 void Broadphase::remove(ColliderId id) {
@@ -33,9 +35,9 @@ void Broadphase::remove(ColliderId id) {
     return;
   }
   m_proxies[it->second].alive = false;
+  markDirty(it->second);  // its pairs go at the next update
   m_free.push_back(it->second);
   m_index.erase(it);
-  m_fatPairsValid = false;
 }
 
 void Broadphase::move(ColliderId id, const Aabb& box) {
@@ -47,8 +49,56 @@ void Broadphase::move(ColliderId id, const Aabb& box) {
   p.box = box;
   if (!contains(p.fat, box)) {
     p.fat = box.inflated(kFatAllowance);
-    m_fatPairsValid = false;
+    markDirty(it->second);
   }
+}
+
+void Broadphase::markDirty(std::uint32_t slot) {
+  if (!m_proxies[slot].dirty) {
+    m_proxies[slot].dirty = true;
+    m_dirty.push_back(slot);
+  }
+}
+
+bool Broadphase::updateFatPairs(std::size_t limit) {
+  // A pair of a dirty slot goes, as does one whose slot was emptied and filled again (its id
+  // no longer matches).
+  const auto stale = [&](const FatPair& f) {
+    const Proxy& p = m_proxies[f.proxyA];
+    const Proxy& q = m_proxies[f.proxyB];
+    return p.dirty || q.dirty || !p.alive || !q.alive || p.id != f.a || q.id != f.b;
+  };
+  m_fatPairs.erase(std::remove_if(m_fatPairs.begin(), m_fatPairs.end(), stale), m_fatPairs.end());
+  m_newPairs.clear();
+  for (const std::uint32_t i : m_dirty) {
+    const Proxy& p = m_proxies[i];
+    if (!p.alive) {
+      continue;
+    }
+    for (std::uint32_t j = 0; j < m_proxies.size(); ++j) {
+      const Proxy& q = m_proxies[j];
+      // Two dirty proxies meet once, from the lower slot.
+      if (j == i || !q.alive || (q.dirty && j < i) || !p.fat.overlaps(q.fat) || !accepts(p, q)) {
+        continue;
+      }
+      if (m_fatPairs.size() + m_newPairs.size() == limit) {
+        return false;
+      }
+      if (p.id < q.id) {
+        m_newPairs.push_back({p.id, q.id, i, j});
+      } else {
+        m_newPairs.push_back({q.id, p.id, j, i});
+      }
+    }
+  }
+  const auto byIds = [](const FatPair& x, const FatPair& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  };
+  std::sort(m_newPairs.begin(), m_newPairs.end(), byIds);
+  const auto middle = static_cast<std::ptrdiff_t>(m_fatPairs.size());
+  m_fatPairs.insert(m_fatPairs.end(), m_newPairs.begin(), m_newPairs.end());
+  std::inplace_merge(m_fatPairs.begin(), m_fatPairs.begin() + middle, m_fatPairs.end(), byIds);
+  return true;
 }
 
 bool Broadphase::accepts(const Proxy& x, const Proxy& y) const {
@@ -107,6 +157,18 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
 
 bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   out.clear();
+  if (!m_dirty.empty()) {
+    // Each dirty proxy is tested against every other: past an eighth of them a sweep is cheaper.
+    if (m_fatPairsValid && 8 * m_dirty.size() <= m_index.size()) {
+      m_fatPairsValid = updateFatPairs(limit);
+    } else {
+      m_fatPairsValid = false;
+    }
+    for (const std::uint32_t i : m_dirty) {
+      m_proxies[i].dirty = false;
+    }
+    m_dirty.clear();
+  }
   if (!m_fatPairsValid) {
     // A fat set past the limit is not kept: the given boxes are swept directly until it fits.
     m_fatPairsValid = sweep(true, limit, m_fatPairs);

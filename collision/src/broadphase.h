@@ -2,8 +2,9 @@
 // The broadphase: every pair of colliders whose margin-grown boxes overlap, sorted by id.
 //
 // Each proxy keeps, besides the box it was last given, a fat box grown by a motion allowance.
-// The fat boxes' overlapping pairs are kept from update to update and swept again only when a
-// box left its fat box (or a proxy came or went); each update filters them with the given boxes,
+// The fat boxes' overlapping pairs are kept from update to update; only the pairs of a proxy
+// whose box left its fat box (or which came or went) are found again, against every other proxy,
+// and when many did, all are swept again. Each update filters the kept pairs with the given boxes,
 // so the pairs reported are exactly the pairs of overlapping given boxes, while a resting pile
 // costs one box test per kept pair.
 
@@ -58,6 +59,7 @@ private:
     Aabb box;
     Aabb fat;
     bool alive = false;
+    bool dirty = false;  // its fat box was made (or it came) since the pairs were last brought up to date
   };
   struct FatPair {
     ColliderId a;
@@ -70,6 +72,10 @@ private:
   /// more than `limit` pairs were found (`out` then holds `limit`).
   bool sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out);
   bool accepts(const Proxy& x, const Proxy& y) const;
+  void markDirty(std::uint32_t slot);
+  /// Brings the kept fat pairs up to date for the dirty proxies alone; false (nothing kept)
+  /// when that would pass `limit`.
+  bool updateFatPairs(std::size_t limit);
 
   std::vector<Proxy> m_proxies;
   std::vector<std::uint32_t> m_free;
@@ -77,6 +83,8 @@ private:
   std::unordered_map<ColliderId, std::uint32_t> m_index;
   std::vector<std::uint32_t> m_order;  // live proxies by fat box min x, reused between sweeps
   std::vector<FatPair> m_fatPairs;     // sorted by (a, b)
+  std::vector<FatPair> m_newPairs;     // scratch for updateFatPairs
+  std::vector<std::uint32_t> m_dirty;  // slots with `dirty` set
   bool m_fatPairsValid = false;
 };
 

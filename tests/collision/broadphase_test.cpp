@@ -161,6 +161,31 @@ TEST(CollisionBroadphase, MatchesBruteForceOn500RandomScenes) {
     }
     world.update();
     expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after moves");
+
+    // Few changes, which the broadphase handles by finding only their pairs again: two moved
+    // far, one nudged, one removed and one added (into the removed one's slot).
+    for (int k = 0; k < 2; ++k) {
+      auto& [id, b] = bodies[static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())))];
+      b.def.bodyPose = scene.randomPose();
+      b.worldPose = b.def.bodyPose * b.def.localPose;
+      world.setBodyPose(id, b.def.bodyPose);
+    }
+    {
+      auto& [id, b] = bodies[static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())))];
+      b.def.bodyPose.position += Vec3(0.05, -0.05, 0.03);
+      b.worldPose = b.def.bodyPose * b.def.localPose;
+      world.setBodyPose(id, b.def.bodyPose);
+    }
+    const std::size_t victim = static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())));
+    world.remove(bodies[victim].first);
+    bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(victim));
+    Body added = scene.randomBody();
+    bodies.emplace_back(world.add(added.def), added);
+    world.update();
+    expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after a few changes");
+    // And an update with nothing changed keeps them.
+    world.update();
+    expectSamePairs(world, bodies, settings.speculativeMargin, seed, "unchanged");
   }
   // The scenes are dense enough that the comparison is not vacuous.
   EXPECT_GT(totalPairs, 5000u);
