@@ -73,6 +73,9 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     return false;
   }
   const double tolerance = pairCacheTolerance(a.size, b.size, margin);
+  if (!(tolerance > 0.0)) {
+    return false;
+  }
   const Quat turn = a.worldPose.orientation.conjugate() * b.worldPose.orientation;
   const double angle = rotationAngle(build.relativePose.orientation.conjugate() * turn);
   if (!(angle <= kPairCacheAngle)) {

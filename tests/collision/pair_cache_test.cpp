@@ -205,6 +205,17 @@ TEST_F(CollisionPairCacheTolerance, ATurnIsMeasuredAtTheShapesFarthestPoint) {
   expectFresh(turned);
 }
 
+TEST(CollisionPairCache, AZeroMarginTurnsTheCacheOff) {
+  CollisionWorld world(CollisionSettings{0.0, 0.02, 0.2});
+  world.add(staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0))));
+  world.add(moving(Box{Vec3::Constant(0.5)}, at(Vec3(0.0, 0.499, 0.0))));
+  for (int i = 0; i < 3; ++i) {
+    world.update();  // nothing moved, yet every update builds
+    EXPECT_EQ(world.pairCacheStats().reused, 0u);
+    EXPECT_EQ(world.pairCacheStats().narrowphase, 1u);
+  }
+}
+
 TEST_F(CollisionPairCacheTolerance, AChangedMarginRebuilds) {
   CollisionSettings wider = world.settings();
   wider.speculativeMargin = 0.03;
