@@ -21,6 +21,9 @@ namespace {
 constexpr double kMargin = 0.02;
 constexpr double kDepthTolerance = 1e-4;  // m
 constexpr double kNormalTolerance = 0.01; // rad
+// The motions below are given for a 1 mm tolerance and scaled to the cache's own, so that each
+// step moves the same share of it.
+constexpr double kScale = kPairCacheDistance / 1e-3;
 
 ColliderDef staticBox(const Vec3& halfExtents, const Pose& pose) {
   ColliderDef def;
@@ -99,10 +102,10 @@ TEST(CollisionPairCache, ASlowlyTurningAndTiltingBoxOnABoxAgreesWithTheNarrowpha
   const ColliderDef floor = staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0)));
   const Shape cube = Box{Vec3::Constant(0.5)};
   // Yaw 0.3 mrad a step (a corner moves 0.2 mm) while it tips to 0.6 degrees about a slanted
-  // axis, so that corners rise and sink; the lowest corner 2 mm deep throughout.
+  // axis, so that corners rise and sink (at a 1 mm tolerance); the lowest corner 2 mm deep.
   const auto path = [&](int step) {
-    const Quat q = rotation(3e-4 * step, Vec3::UnitY()) *
-                   rotation(5e-5 * step, Vec3(1.0, 0.0, 0.3).normalized());
+    const Quat q = rotation(3e-4 * kScale * step, Vec3::UnitY()) *
+                   rotation(5e-5 * kScale * step, Vec3(1.0, 0.0, 0.3).normalized());
     Pose pose = at(Vec3(0.1, 0.0, -0.05), q);
     pose.position.y() = -lowestY(cube, pose) - 0.002;
     return pose;
@@ -118,7 +121,7 @@ TEST(CollisionPairCache, AConeRollingOnItsRimAgreesWithTheNarrowphase) {
   // Tilted 0.3 rad onto its rim, the tilt swinging about the vertical so that the touching rim
   // point runs round the rim; 1 mm deep.
   const auto path = [&](int step) {
-    const Quat q = rotation(2e-4 * step, Vec3::UnitY()) * rotation(0.3, Vec3::UnitX());
+    const Quat q = rotation(2e-4 * kScale * step, Vec3::UnitY()) * rotation(0.3, Vec3::UnitX());
     Pose pose = at(Vec3(0.0, 0.0, 0.0), q);
     pose.position.y() = -lowestY(cone, pose) - 0.001;
     return pose;
@@ -130,7 +133,7 @@ TEST(CollisionPairCache, AConeRollingOnItsRimAgreesWithTheNarrowphase) {
 
 TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
   const ColliderDef block = staticBox(Vec3::Constant(0.5), at(Vec3::Zero()));
-  const double r = 0.25, sink = 0.001, speed = 2e-4;  // m, m, m a step
+  const double r = 0.25, sink = 0.001, speed = 2e-4 * kScale;  // m, m, m a step
   const Shape ball = Sphere{r};
   // Along the top face to the edge at x = 0.5, then over it, pivoting about the edge; turning
   // as it rolls.
@@ -146,7 +149,7 @@ TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
     }
     return at(centre, rotation(-(0.02 + speed * step) / r, Vec3::UnitZ()));
   };
-  const Counts run = follow(block, ball, path, 600);  // 60 degrees over the edge
+  const Counts run = follow(block, ball, path, static_cast<int>(600 / kScale));  // 60 degrees over the edge
   EXPECT_GT(run.reused, 100u);
   EXPECT_GT(run.built, 100u);
 }
@@ -198,9 +201,9 @@ TEST_F(CollisionPairCacheTolerance, ASlideWithinTheToleranceIsReusedAndPastItIsR
 
 TEST_F(CollisionPairCacheTolerance, ATurnIsMeasuredAtTheShapesFarthestPoint) {
   // 0.8 mrad about the cube's centre moves its corners (0.87 m out) by 0.7 mm: reused; 1.5 mrad
-  // moves them 1.3 mm although the centre stays: rebuilt.
-  EXPECT_TRUE(reusedAt(at(start.position, rotation(8e-4, Vec3::UnitY()))));
-  const Pose turned = at(start.position, rotation(1.5e-3, Vec3::UnitY()));
+  // moves them 1.3 mm although the centre stays: rebuilt (at a 1 mm tolerance).
+  EXPECT_TRUE(reusedAt(at(start.position, rotation(8e-4 * kScale, Vec3::UnitY()))));
+  const Pose turned = at(start.position, rotation(1.5e-3 * kScale, Vec3::UnitY()));
   EXPECT_FALSE(reusedAt(turned));
   expectFresh(turned);
 }
@@ -226,18 +229,21 @@ TEST_F(CollisionPairCacheTolerance, AChangedMarginRebuilds) {
 }
 
 TEST_F(CollisionPairCacheTolerance, APointLeavingTheMarginIsDroppedAndLeavingItWhollyRebuilds) {
-  // Tipped so that its low edge is 1 mm deep and its high edge 19.5 mm up, inside the margin.
-  Pose tipped = at(Vec3::Zero(), rotation(std::asin(0.0205), Vec3::UnitZ()));
+  // Tipped so that its low edge is 1 mm deep and its high edge half a tolerance inside the
+  // margin (19.5 mm up at a 1 mm tolerance).
+  const double highEdge = kMargin - 0.5 * kPairCacheDistance;
+  Pose tipped = at(Vec3::Zero(), rotation(std::asin(highEdge + 0.001), Vec3::UnitZ()));
   tipped.position.y() = -lowestY(cube, tipped) - 0.001;
   EXPECT_FALSE(reusedAt(tipped));
   ASSERT_EQ(world.findManifold(a, b)->pointCount, 4u);
-  // 0.8 mm higher the high edge is past the margin: reused, with the low edge's two points.
-  const Pose lifted = at(tipped.position + Vec3(0.0, 8e-4, 0.0), tipped.orientation);
+  // 0.8 tolerances higher the high edge is past the margin: reused, with the low edge's points.
+  const double lift = 0.8 * kPairCacheDistance;
+  const Pose lifted = at(tipped.position + Vec3(0.0, lift, 0.0), tipped.orientation);
   EXPECT_TRUE(reusedAt(lifted));
   const Manifold& m = *world.findManifold(a, b);
   ASSERT_EQ(m.pointCount, 2u);
   for (const ContactPoint& p : m.contacts()) {
-    EXPECT_NEAR(p.depth, 2e-4, 1e-9);
+    EXPECT_NEAR(p.depth, 0.001 - lift, 1e-9);
   }
   const std::optional<Manifold> fresh = collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)),
                                                 cube, lifted, kMargin);
@@ -254,7 +260,7 @@ TEST_F(CollisionPairCacheTolerance, TheBuildPoseSurvivesARollback) {
   ContactState saved;
   world.saveContactState(saved);
   ASSERT_TRUE(saved.manifolds.at(0).build.valid);
-  const Pose near = at(start.position + Vec3(5e-4, 0.0, 0.0));
+  const Pose near = at(start.position + Vec3(0.5 * kPairCacheDistance, 0.0, 0.0));
   EXPECT_TRUE(reusedAt(near));
   const Manifold first = *world.findManifold(a, b);
   world.restoreContactState(saved);
@@ -280,7 +286,7 @@ TEST(CollisionPairCache, PersistenceCarriesIdsAndImpulsesThroughReuse) {
   for (ContactPoint& p : world.findManifold(a, b)->contacts()) {
     p.normalImpulse = 1.0 + p.id;
   }
-  world.setBodyPose(b, at(Vec3(2e-4, 0.499, 0.0)));
+  world.setBodyPose(b, at(Vec3(0.2 * kPairCacheDistance, 0.499, 0.0)));
   world.update();
   ASSERT_EQ(world.pairCacheStats().reused, 1u);
   EXPECT_EQ(world.persistEvents().size(), 1u);

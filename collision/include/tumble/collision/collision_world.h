@@ -33,7 +33,7 @@ inline constexpr std::size_t kMaxManifolds = std::size_t{1} << 16;
 /// collider moved further than this relative to the other since the narrowphase built it. Also
 /// at most kPairCacheAngle times the smaller collider's size and kPairCacheMarginShare times the
 /// margin; docs/collision.md gives the reasons.
-inline constexpr double kPairCacheDistance = 1e-3;
+inline constexpr double kPairCacheDistance = 1e-4;
 /// rad: the most the two colliders may have turned relative to each other for a reuse; also,
 /// times the smaller collider's size, a bound on the distance.
 inline constexpr double kPairCacheAngle = 0.035;
