@@ -2,6 +2,7 @@ find_package(fcl 0.7 REQUIRED)
 
 add_library(tumble_collision
   src/aabb.cpp
+  src/broadphase.cpp
   src/collision_world.cpp
   src/collision_world_state.cpp
   src/fcl_adapter.cpp
@@ -10,8 +11,10 @@ add_library(tumble_collision
   src/manifold_match.cpp
   src/manifold_reduce.cpp
   src/narrow_phase.cpp
+  src/pair_cache.cpp
   src/normal_refinement.cpp
   src/ray_cast.cpp
+  src/separation_bound.cpp
   src/shape.cpp
   src/support_feature.cpp
   src/validation.cpp

@@ -12,6 +12,11 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
+// The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
+// substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
+// 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
+// walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
+constexpr double kMaxLoadStiffening = 2.0;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
 constexpr double kShallowPushShare = 0.125;
@@ -85,6 +90,26 @@ Softness makeSoftness(double hertz, double dampingRatio, double h) {
   return {omega / a1, a2 * a3, a3};
 }
 
+Softness scaleSpringMass(const Softness& softness, double ratio) {
+  // A rigid row (no leak) has no spring to stiffen.
+  if (softness.impulseScale == 0.0 || ratio == 1.0) return softness;
+  const double a2 = ratio * softness.massScale / softness.impulseScale;
+  const double a3 = 1.0 / (1.0 + a2);
+  return {softness.biasRate, a2 * a3, a3};
+}
+
+Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, double impulse,
+                                     double h) const {
+  // A row settles where its spring carries its load: W / (m_s omega^2) deep for a spring mass
+  // m_s. With the row's own effective mass as m_s, a light body under a heavy one gives way by
+  // the ratio of their masses; the load's own mass, W / g, would make every loaded contact settle
+  // g / omega^2 deep, but only a bounded share of it keeps one pass per substep stable.
+  const double g = settings_.gravity.norm();
+  if (!(mass > 0.0) || !(g > 0.0) || !(impulse > 0.0)) return softness;
+  const double loadMass = impulse / (h * g);
+  return scaleSpringMass(softness, std::clamp(loadMass / mass, 1.0, kMaxLoadStiffening));
+}
+
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                             const WorldSettings& settings, double h) {
   settings_ = settings;
@@ -104,6 +129,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   bodies_ = bodies;
   push_.assign(bodies.size(), Push{});
   constraints_.clear();
+  pushable_.clear();
   constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
   for (collision::Manifold& m : manifolds) {
@@ -144,6 +170,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.separation = -cp.depth;
       p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
       p.normalImpulse = cp.normalImpulse;
+      p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
       push_[c.slotA].reach = std::max(push_[c.slotA].reach, p.leverA.norm());
       push_[c.slotB].reach = std::max(push_[c.slotB].reach, p.leverB.norm());
       p.tangentImpulse[0] = cp.tangentImpulse[0];
@@ -168,11 +195,21 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       c.centreLeverB += c.points[i].leverB / double(c.pointCount);
     }
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+    c.centreRow.crossA = c.centreLeverA.cross(c.normal);
+    c.centreRow.crossB = c.centreLeverB.cross(c.normal);
+    c.centreRow.angularA = a->isDynamic() ? Vec3(a->inverseInertiaWorld() * c.centreRow.crossA) : Vec3::Zero();
+    c.centreRow.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * c.centreRow.crossB) : Vec3::Zero();
+    c.centreSeparation = 0.0;
+    for (std::size_t i = 0; i < c.pointCount; ++i) c.centreSeparation += c.points[i].separation / double(c.pointCount);
+    double load = 0.0;
+    for (std::size_t i = 0; i < c.pointCount; ++i) load += c.points[i].normalImpulse;
+    c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
     c.startA = a->position();
     c.startB = b->position();
     c.startOrientationA = a->orientation();
     c.startOrientationB = b->orientation();
     points_ += c.pointCount;
+    if (mayPush(c, h * settings.substeps)) pushable_.push_back(constraints_.size());
     constraints_.push_back(c);
   }
 }
@@ -257,17 +294,26 @@ Vec3 smallRotation(const Quat& now, const Quat& start) {
 }  // namespace
 
 ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) {
-  return {c.a->position() - c.startA, smallRotation(c.a->orientation(), c.startOrientationA),
-          c.b->position() - c.startB, smallRotation(c.b->orientation(), c.startOrientationB)};
+  // A static body never moves: its half costs nothing.
+  Motion m{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
+  if (c.a->type() != BodyType::Static) {
+    m.shiftA = c.a->position() - c.startA;
+    m.turnA = smallRotation(c.a->orientation(), c.startOrientationA);
+  }
+  if (c.b->type() != BodyType::Static) {
+    m.shiftB = c.b->position() - c.startB;
+    m.turnB = smallRotation(c.b->orientation(), c.startOrientationB);
+  }
+  m.normalShift = (m.shiftB - m.shiftA).dot(c.normal);
+  return m;
 }
 
 // The separation is tracked to first order in the bodies' motion since prepare, with lever arms
 // fixed in world space. Rotating the body-fixed anchors instead would make a rolling sphere's
 // anchor climb R (1 - cos(w t)) off the ground within a step, and its contact go slack.
-double ImpulseSolver::currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
-                                        const Vec3& leverB, double separationAtPrepare) {
-  const Vec3 moved = m.shiftB + m.turnB.cross(leverB) - m.shiftA - m.turnA.cross(leverA);
-  return separationAtPrepare + moved.dot(c.normal);
+double ImpulseSolver::currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare) {
+  // (turn x r) . n = turn . (r x n).
+  return separationAtPrepare + m.normalShift + m.turnB.dot(normalRow.crossB) - m.turnA.dot(normalRow.crossA);
 }
 
 std::optional<double> ImpulseSolver::departureSpeed(const Constraint& c, double separation,
@@ -304,7 +350,7 @@ void ImpulseSolver::resolveImpacts(double h) {
       bool everyPointImpacts = true;
       for (std::size_t i = 0; i < c.pointCount; ++i) {
         const Point& p = c.points[i];
-        separation[i] = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+        separation[i] = currentSeparation(motion, p.rows[0], p.separation);
         const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
         everyPointImpacts = everyPointImpacts && departureSpeed(c, separation[i], vn, h).has_value();
       }
@@ -343,10 +389,22 @@ void ImpulseSolver::warmStart() {
     // carried from substep to substep within it.
     applyAngularImpulse(c, c.spinImpulse * c.normal + c.rollingImpulse[0] * c.tangent[0] +
                                c.rollingImpulse[1] * c.tangent[1]);
+    Body& a = *c.a;
+    Body& b = *c.b;
     for (std::size_t i = 0; i < c.pointCount; ++i) {
+      // Through the rows' angular parts, fixed at prepare, which spares turning the impulse's
+      // moment through the inverse inertia.
       const Point& p = c.points[i];
-      applyImpulse(c, p, p.normalImpulse * c.normal + p.tangentImpulse[0] * c.tangent[0] +
-                             p.tangentImpulse[1] * c.tangent[1]);
+      const double j[3] = {p.normalImpulse, p.tangentImpulse[0], p.tangentImpulse[1]};
+      const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
+      if (a.isDynamic()) {
+        a.linearVelocity_ -= a.inverseMass() * impulse;
+        a.angularVelocity_ -= j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
+      }
+      if (b.isDynamic()) {
+        b.linearVelocity_ += b.inverseMass() * impulse;
+        b.angularVelocity_ += j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
+      }
     }
   }
 }
@@ -368,15 +426,15 @@ void ImpulseSolver::solve(double h, bool useBias) {
     // Sweeping the constraints forwards and backwards in turn (symmetric Gauss-Seidel) spreads
     // a correction through a stack in both directions instead of favouring the first pair.
     Constraint& c = constraints_[backwardsConstraints ? count - 1 - n : n];
-    if (c.pointCount > 1) solveCentre(c, h, useBias);
     const Motion motion = motionSincePrepare(c);
+    if (c.pointCount > 1) solveCentre(c, motion, inverseH, useBias);
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       // Alternating the order from pass to pass keeps Gauss-Seidel from favouring one corner,
       // which would slowly twist and walk a stack sideways.
       const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
-      const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
-      auto [bias, massScale, impulseScale] = normalTarget(c, separation, inverseH, useBias);
+      const double separation = currentSeparation(motion, p.rows[0], p.separation);
+      auto [bias, massScale, impulseScale] = normalTarget(c, p.softness, separation, inverseH, useBias);
       if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
         // The classic solver folds restitution into the velocity target.
         bias = std::min(bias, c.restitution * p.approachSpeed);
@@ -402,34 +460,49 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   // the slip; while sliding, the accumulated impulse already points that way, and the clamped
   // vector is then exactly mu J_n against the slip, as Coulomb's law has it.
   const double bound = c.friction * p.normalImpulse;
-  double wanted[2];
-  for (int t = 0; t < 2; ++t) {
-    wanted[t] = p.tangentImpulse[t] - p.frictionMass * rowVelocity(c, c.tangent[t], p.rows[1 + t]);
+  Body& a = *c.a;
+  Body& b = *c.b;
+  const Vec3 linear = b.linearVelocity() - a.linearVelocity();
+  const Row& first = p.rows[1];
+  const Row& second = p.rows[2];
+  const double slip[2] = {
+      c.tangent[0].dot(linear) + first.crossB.dot(b.angularVelocity()) - first.crossA.dot(a.angularVelocity()),
+      c.tangent[1].dot(linear) + second.crossB.dot(b.angularVelocity()) - second.crossA.dot(a.angularVelocity())};
+  const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * slip[0],
+                            p.tangentImpulse[1] - p.frictionMass * slip[1]};
+  // Squared, so that a sticking point (the common case) needs no square root.
+  const double lengthSq = wanted[0] * wanted[0] + wanted[1] * wanted[1];
+  const double scale = lengthSq > bound * bound ? bound / std::sqrt(lengthSq) : 1.0;
+  const double delta[2] = {scale * wanted[0] - p.tangentImpulse[0], scale * wanted[1] - p.tangentImpulse[1]};
+  p.tangentImpulse[0] += delta[0];
+  p.tangentImpulse[1] += delta[1];
+  // Both rows at once: one read and one write of each body's velocities.
+  const Vec3 impulse = delta[0] * c.tangent[0] + delta[1] * c.tangent[1];
+  if (a.isDynamic()) {
+    a.linearVelocity_ -= a.inverseMass() * impulse;
+    a.angularVelocity_ -= delta[0] * first.angularA + delta[1] * second.angularA;
   }
-  const double length = std::hypot(wanted[0], wanted[1]);
-  const double scale = length > bound ? bound / length : 1.0;
-  for (int t = 0; t < 2; ++t) {
-    const double accumulated = scale * wanted[t];
-    applyRowImpulse(c, c.tangent[t], p.rows[1 + t], accumulated - p.tangentImpulse[t]);
-    p.tangentImpulse[t] = accumulated;
+  if (b.isDynamic()) {
+    b.linearVelocity_ += b.inverseMass() * impulse;
+    b.angularVelocity_ += delta[0] * first.angularB + delta[1] * second.angularB;
   }
 }
 
-ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, double separation,
-                                                       double inverseH, bool useBias) const {
+ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, const Softness& softness,
+                                                       double separation, double inverseH,
+                                                       bool useBias) const {
   if (separation > 0.0) {
     // Speculative: the bodies may close the gap this substep, but not more.
     return {separation * inverseH, 1.0, 0.0};
   }
   // A deep overlap is the split impulse's (solvePush): here it is only kept from closing.
   if (!useBias || -separation > c.splitDepth) return {0.0, 1.0, 0.0};
-  return pushTarget(c, separation, inverseH);
+  return pushTarget(softness, separation, inverseH);
 }
 
-ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Constraint& c, double separation,
+ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Softness& soft, double separation,
                                                      double inverseH) const {
   if (settings_.contactSolver == tumble::ContactSolver::SoftStep) {
-    const Softness& soft = *c.softness;
     return {std::max(soft.biasRate * separation, -settings_.maxPushVelocity), soft.massScale,
             soft.impulseScale};
   }
@@ -477,29 +550,47 @@ void ImpulseSolver::applyPushImpulse(const Constraint& c, const Vec3& direction,
   }
 }
 
+bool ImpulseSolver::mayPush(const Constraint& c, double dt) {
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) deepest = std::max(deepest, -c.points[i].separation);
+  // The fastest any point of the pair can close the contact this step, from the velocities of
+  // now and the relative gravity; an impact later in the step can beat it, and then the velocity
+  // rows hold the overlap until the next step's push takes it.
+  double reachA = 0.0, reachB = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) {
+    reachA = std::max(reachA, c.points[i].leverA.norm());
+    reachB = std::max(reachB, c.points[i].leverB.norm());
+  }
+  const double closing = (c.b->linearVelocity() - c.a->linearVelocity()).norm() +
+                         c.a->angularVelocity().norm() * reachA + c.b->angularVelocity().norm() * reachB +
+                         std::abs(c.normalGravity) * dt;
+  return deepest + closing * dt > c.splitDepth;
+}
+
 void ImpulseSolver::solvePush(double h, bool firstPass) {
   const double inverseH = 1.0 / h;
   if (firstPass) {
     for (Push& p : push_) p.linear = p.angular = Vec3::Zero();
-    for (Constraint& c : constraints_) {
+    for (const std::size_t index : pushable_) {
+      Constraint& c = constraints_[index];
       for (std::size_t i = 0; i < c.pointCount; ++i) c.points[i].pushImpulse = 0.0;
     }
     anyDeep_ = false;
   }
   // The same orders as the velocity pass just made, which has already moved the counter on.
-  const std::size_t count = constraints_.size();
+  const std::size_t count = pushable_.size();
   for (std::size_t n = 0; n < count; ++n) {
-    Constraint& c = constraints_[(pass_ & 2) ? count - 1 - n : n];
+    Constraint& c = constraints_[pushable_[(pass_ & 2) ? count - 1 - n : n]];
     const Motion motion = motionSincePrepare(c);
     for (std::size_t k = 0; k < c.pointCount; ++k) {
       const std::size_t i = (pass_ & 1) ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
-      const double separation = currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
+      const double separation = currentSeparation(motion, p.rows[0], p.separation);
       if (-separation <= c.splitDepth) continue;
       anyDeep_ = true;
       // The velocity rows hold the real velocities off closing, so the push is a position
       // correction only: no leak of the accumulated impulse, which lives one substep.
-      const NormalTarget target = pushTarget(c, separation, inverseH);
+      const NormalTarget target = pushTarget(*c.softness, separation, inverseH);
       const double vn = pushRowVelocity(c, c.normal, p.rows[0]);
       const double accumulated =
           std::max(p.pushImpulse - p.normalMass * target.massScale * (vn + target.bias), 0.0);
@@ -530,30 +621,24 @@ void ImpulseSolver::applyPush(double h) {
   }
 }
 
-void ImpulseSolver::solveCentre(Constraint& c, double h, bool useBias) {
+void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias) {
   // The whole manifold as one row at the centroid of its points: it carries the bulk of a load
   // (a stack's weight) symmetrically in one go, leaving the per-point rows only the balance.
-  const Motion motion = motionSincePrepare(c);
-  double separation = 0.0, accumulated = 0.0;
-  for (std::size_t i = 0; i < c.pointCount; ++i) {
-    const Point& p = c.points[i];
-    separation += currentSeparation(c, motion, p.leverA, p.leverB, p.separation);
-    accumulated += p.normalImpulse;
-  }
-  separation /= double(c.pointCount);
-  const auto [bias, massScale, impulseScale] = normalTarget(c, separation, 1.0 / h, useBias);
-  const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
-  double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
+  const double separation =
+      currentSeparation(motion, c.centreRow, c.centreSeparation);
+  double accumulated = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) accumulated += c.points[i].normalImpulse;
+  const auto [bias, massScale, impulseScale] =
+      normalTarget(c, c.centreSoftness, separation, inverseH, useBias);
+  const double vn = rowVelocity(c, c.normal, c.centreRow);
+  const double impulse = -c.centreMass * massScale * (vn + bias) - impulseScale * accumulated;
   // Shared equally, the push may not make any point pull.
   const double share = impulse / double(c.pointCount);
   for (std::size_t i = 0; i < c.pointCount; ++i) {
     if (c.points[i].normalImpulse + share < 0.0) return;
   }
-  for (std::size_t i = 0; i < c.pointCount; ++i) {
-    Point& p = c.points[i];
-    p.normalImpulse += share;
-    applyImpulse(c, p, share * c.normal);
-  }
+  for (std::size_t i = 0; i < c.pointCount; ++i) c.points[i].normalImpulse += share;
+  applyRowImpulse(c, c.normal, c.centreRow, impulse);
 }
 
 void ImpulseSolver::storeImpulses() {

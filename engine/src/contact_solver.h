@@ -25,6 +25,9 @@ struct Softness {
   double impulseScale = 0.0;  ///< leaks accumulated impulse, which makes the constraint soft
 };
 Softness makeSoftness(double hertz, double dampingRatio, double h);
+/// The same spring and damping ratio on a spring mass `ratio` times the row's effective mass:
+/// stiffness and damping both scale by it, so the bias rate stays and a2 = h omega a1 scales.
+Softness scaleSpringMass(const Softness& softness, double ratio);
 
 class ImpulseSolver {
 public:
@@ -69,6 +72,7 @@ private:
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double pushImpulse = 0.0;  // N s, of the split impulse, this substep only
+    Softness softness;         // the manifold's, stiffened for the point's load (loadSoftness())
     // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
     // approaching): the sequential impulse variant's restitution target.
     double approachSpeed = 0.0;
@@ -95,6 +99,12 @@ private:
     std::uint32_t slotA, slotB;  // the bodies' slots, indexing push_
     Vec3 centreLeverA, centreLeverB;  // m, world, from each centre of mass to the points' centroid
     double centreMass;                // effective mass of a push at the centroid
+    // The normal row at the centroid, and the points' mean separation at prepare (m): every
+    // point's row and separation are linear in its lever arm, so the centroid row moves the
+    // bodies exactly as the same share applied at each point would, in one application.
+    Row centreRow;
+    double centreSeparation;
+    Softness centreSoftness;  // the manifold's, stiffened for its whole load
     Vec3 startA, startB;              // m, centres of mass at prepare
     Quat startOrientationA, startOrientationB;
   };
@@ -109,30 +119,37 @@ private:
   static void solveRollingAndSpin(Constraint& c);
   /// Coulomb friction at one point, the tangent impulse bounded as a vector by mu J_n.
   static void solveFriction(Constraint& c, Point& p);
-  void solveCentre(Constraint& c, double h, bool useBias);
   /// The velocity bias and softness of a normal row at `separation` (m): speculative closing,
   /// soft push-out, or Baumgarte beyond the slop, depending on the variant and `useBias`.
   struct NormalTarget {
     double bias, massScale, impulseScale;
   };
-  NormalTarget normalTarget(const Constraint& c, double separation, double inverseH, bool useBias) const;
-  /// The push-out target at `separation` (m, negative): soft, or Baumgarte beyond the slop, at
-  /// most maxPushVelocity. The velocity rows use it for shallow overlaps, the split impulse for
-  /// deep ones.
-  NormalTarget pushTarget(const Constraint& c, double separation, double inverseH) const;
+  NormalTarget normalTarget(const Constraint& c, const Softness& softness, double separation,
+                            double inverseH, bool useBias) const;
+  /// The push-out target at `separation` (m, negative): soft (with `softness`), or Baumgarte
+  /// beyond the slop, at most maxPushVelocity. The velocity rows use it for shallow overlaps, the
+  /// split impulse for deep ones.
+  NormalTarget pushTarget(const Softness& softness, double separation, double inverseH) const;
+  /// The softness of a row of effective mass `mass` (kg) that carried `impulse` (N s) in the last
+  /// substep: its spring mass is the mass that load weighs, bounded by the row's own mass below
+  /// and twice it above (docs/solver.md, "Load-aware stiffness").
+  Softness loadSoftness(const Softness& softness, double mass, double impulse, double h) const;
   double splitDepth(const Softness& softness, double h) const;
   /// How far each body moved and turned since prepare (turn as a small rotation vector).
   struct Motion {
     Vec3 shiftA, turnA, shiftB, turnB;
+    double normalShift;  // m, (shiftB - shiftA) along the constraint's normal
   };
   static Motion motionSincePrepare(const Constraint& c);
+  void solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias);
   /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
   /// speed at the surface, both carried between the surface and `separation` (m) by the
   /// bodies' relative gravity, so the bounce is as if it happened at the surface.
   std::optional<double> departureSpeed(const Constraint& c, double separation, double normalVelocity,
                                        double h) const;
-  static double currentSeparation(const Constraint& c, const Motion& m, const Vec3& leverA,
-                                  const Vec3& leverB, double separationAtPrepare);
+  /// The separation of a row's point (m), from its separation at prepare: its normal row's
+  /// angular parts r x n turn the bodies' small rotations into the point's motion along n.
+  static double currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare);
 
   /// A body's push velocity (m/s and rad/s, world), and how far its contact points lie from its
   /// centre of mass (m), which turns the angular part into a speed at the surface.
@@ -143,7 +160,11 @@ private:
   void applyPushImpulse(const Constraint& c, const Vec3& direction, const Row& row, double impulse);
   double pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const;
 
+  /// Whether a point of `c` can be deeper than its split depth at some time in a step of `dt`.
+  static bool mayPush(const Constraint& c, double dt);
+
   std::vector<Constraint> constraints_;
+  std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot
   bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
