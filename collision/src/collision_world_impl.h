@@ -61,8 +61,7 @@ struct CollisionWorld::Impl {
   /// The shape-derived fields of a collider whose shape is set.
   static void setShapeFields(Collider& c, detail::FclShapeCache& shapes) {
     c.fcl = shapes.get(c.shape);
-    c.cache.reach = detail::shapeReach(c.shape);
-    c.cache.size = detail::shapeSize(c.shape);
+    c.cache.measure(c.shape);
   }
 
   Collider& find(ColliderId id, const char* field) {

@@ -16,26 +16,17 @@ void CacheGeometry::place(const Pose& local, const Pose& world) {
   bodyPosition = body.position;
 }
 
-double shapeReach(const Shape& shape) {
+void CacheGeometry::measure(const Shape& shape) {
   if (const auto* s = std::get_if<Sphere>(&shape)) {
-    return s->radius;
+    reach = size = s->radius;
+  } else if (const auto* b = std::get_if<Box>(&shape)) {
+    reach = b->halfExtents.norm();
+    size = b->halfExtents.minCoeff();
+  } else {
+    const auto& c = std::get<Cone>(shape);
+    reach = std::hypot(c.radius, 0.5 * c.height);
+    size = std::min(c.radius, 0.5 * c.height);
   }
-  if (const auto* b = std::get_if<Box>(&shape)) {
-    return b->halfExtents.norm();
-  }
-  const auto& c = std::get<Cone>(shape);
-  return std::hypot(c.radius, 0.5 * c.height);
-}
-
-double shapeSize(const Shape& shape) {
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    return s->radius;
-  }
-  if (const auto* b = std::get_if<Box>(&shape)) {
-    return b->halfExtents.minCoeff();
-  }
-  const auto& c = std::get<Cone>(shape);
-  return std::min(c.radius, 0.5 * c.height);
 }
 
 double pairCacheTolerance(double sizeA, double sizeB, double margin) {

@@ -18,12 +18,9 @@ struct CacheGeometry {
 
   /// Sets the pose fields for a shape at `world` whose frame is `local` in its body's frame.
   void place(const Pose& local, const Pose& world);
+  /// Sets reach and size from the shape.
+  void measure(const Shape& shape);
 };
-
-/// m: CacheGeometry::reach.
-double shapeReach(const Shape& shape);
-/// m: CacheGeometry::size.
-double shapeSize(const Shape& shape);
 
 /// m: how far any point of one collider may have moved relative to the other before the pair's
 /// manifold is built again; 0 (never reuse) when the margin is 0.

@@ -28,6 +28,17 @@ double mixRestitution(double a, double b) { return std::max(a, b); }
 // The softer surface decides how far the load shifts ahead of the contact.
 double mixRollingResistance(double a, double b) { return std::max(a, b); }
 
+// The angular parts of a row along `direction` at lever arms `leverA`, `leverB`.
+ImpulseSolver::Row makeRow(const Body& a, const Body& b, const Vec3& leverA, const Vec3& leverB,
+                           const Vec3& direction) {
+  ImpulseSolver::Row row;
+  row.crossA = leverA.cross(direction);
+  row.crossB = leverB.cross(direction);
+  row.angularA = a.isDynamic() ? Vec3(a.inverseInertiaWorld() * row.crossA) : Vec3::Zero();
+  row.angularB = b.isDynamic() ? Vec3(b.inverseInertiaWorld() * row.crossB) : Vec3::Zero();
+  return row;
+}
+
 double angularEffectiveMass(const Body& a, const Body& b, const Vec3& axis) {
   const double k = axis.dot(a.inverseInertiaWorld() * axis) + axis.dot(b.inverseInertiaWorld() * axis);
   return k > 0.0 ? 1.0 / k : 0.0;
@@ -176,13 +187,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.tangentImpulse[0] = cp.tangentImpulse[0];
       p.tangentImpulse[1] = cp.tangentImpulse[1];
       const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
-      for (std::size_t r = 0; r < 3; ++r) {
-        Row& row = p.rows[r];
-        row.crossA = p.leverA.cross(*directions[r]);
-        row.crossB = p.leverB.cross(*directions[r]);
-        row.angularA = a->isDynamic() ? Vec3(a->inverseInertiaWorld() * row.crossA) : Vec3::Zero();
-        row.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * row.crossB) : Vec3::Zero();
-      }
+      for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
       p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
       p.approachSpeed = impactSpeed(c.normalGravity,
                                     relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
@@ -190,19 +195,16 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     }
     c.centreLeverA.setZero();
     c.centreLeverB.setZero();
+    c.centreSeparation = 0.0;
+    double load = 0.0;
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       c.centreLeverA += c.points[i].leverA / double(c.pointCount);
       c.centreLeverB += c.points[i].leverB / double(c.pointCount);
+      c.centreSeparation += c.points[i].separation / double(c.pointCount);
+      load += c.points[i].normalImpulse;
     }
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
-    c.centreRow.crossA = c.centreLeverA.cross(c.normal);
-    c.centreRow.crossB = c.centreLeverB.cross(c.normal);
-    c.centreRow.angularA = a->isDynamic() ? Vec3(a->inverseInertiaWorld() * c.centreRow.crossA) : Vec3::Zero();
-    c.centreRow.angularB = b->isDynamic() ? Vec3(b->inverseInertiaWorld() * c.centreRow.crossB) : Vec3::Zero();
-    c.centreSeparation = 0.0;
-    for (std::size_t i = 0; i < c.pointCount; ++i) c.centreSeparation += c.points[i].separation / double(c.pointCount);
-    double load = 0.0;
-    for (std::size_t i = 0; i < c.pointCount; ++i) load += c.points[i].normalImpulse;
+    c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
     c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
     c.startA = a->position();
     c.startB = b->position();

@@ -143,44 +143,44 @@ TEST(CollisionBroadphase, MatchesBruteForceOn500RandomScenes) {
     world.update();
     expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after build");
     totalPairs += world.candidatePairs().size();
-
-    // Incremental: move a third, remove two, add two, then one update.
-    for (auto& [id, b] : bodies) {
-      if (scene.pick(3) == 0) {
-        b.def.bodyPose = scene.randomPose();
-        b.worldPose = b.def.bodyPose * b.def.localPose;
-        world.setBodyPose(id, b.def.bodyPose);
-      }
-    }
-    for (int k = 0; k < 2; ++k) {
+    const auto place = [&](std::pair<ColliderId, Body>& body, const Pose& pose) {
+      body.second.def.bodyPose = pose;
+      body.second.worldPose = pose * body.second.def.localPose;
+      world.setBodyPose(body.first, pose);
+    };
+    const auto anyBody = [&]() -> std::pair<ColliderId, Body>& {
+      return bodies[static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())))];
+    };
+    // Removes a random body and adds a new one (into the freed slot).
+    const auto replaceOne = [&] {
       const std::size_t victim = static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())));
       world.remove(bodies[victim].first);
       bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(victim));
       Body b = scene.randomBody();
       bodies.emplace_back(world.add(b.def), b);
+    };
+
+    // Incremental: move a third, remove two, add two, then one update.
+    for (auto& body : bodies) {
+      if (scene.pick(3) == 0) place(body, scene.randomPose());
     }
+    for (int k = 0; k < 2; ++k) replaceOne();
     world.update();
     expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after moves");
 
     // Few changes, which the broadphase handles by finding only their pairs again: two moved
     // far, one nudged, one removed and one added (into the removed one's slot).
     for (int k = 0; k < 2; ++k) {
-      auto& [id, b] = bodies[static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())))];
-      b.def.bodyPose = scene.randomPose();
-      b.worldPose = b.def.bodyPose * b.def.localPose;
-      world.setBodyPose(id, b.def.bodyPose);
+      auto& moved = anyBody();  // picked before its pose is drawn, as the scene's sequence goes
+      place(moved, scene.randomPose());
     }
     {
-      auto& [id, b] = bodies[static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())))];
-      b.def.bodyPose.position += Vec3(0.05, -0.05, 0.03);
-      b.worldPose = b.def.bodyPose * b.def.localPose;
-      world.setBodyPose(id, b.def.bodyPose);
+      auto& nudged = anyBody();
+      Pose pose = nudged.second.def.bodyPose;
+      pose.position += Vec3(0.05, -0.05, 0.03);
+      place(nudged, pose);
     }
-    const std::size_t victim = static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())));
-    world.remove(bodies[victim].first);
-    bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(victim));
-    Body added = scene.randomBody();
-    bodies.emplace_back(world.add(added.def), added);
+    replaceOne();
     world.update();
     expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after a few changes");
     // And an update with nothing changed keeps them.

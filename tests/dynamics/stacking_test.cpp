@@ -31,15 +31,21 @@ double maxDrift(World& world, const std::vector<BodyId>& ids, double seconds) {
   return drift;
 }
 
-TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
-  World world;
+// A pyramid of unit cubes, `base` in its lowest row, on the ground, exactly touching.
+std::vector<BodyId> pyramid(World& world, int base) {
   world.createBody(groundSlab());
   std::vector<BodyId> ids;
-  for (int row = 0; row < 10; ++row) {
-    for (int i = 0; i < 10 - row; ++i) {
-      ids.push_back(world.createBody(cube(Vec3(-0.5 * (9 - row) + i, 0.5 + row, 0.0))));
+  for (int row = 0; row < base; ++row) {
+    for (int i = 0; i < base - row; ++i) {
+      ids.push_back(world.createBody(cube(Vec3(-0.5 * (base - 1 - row) + i, 0.5 + row, 0.0))));
     }
   }
+  return ids;
+}
+
+TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
+  World world;
+  const std::vector<BodyId> ids = pyramid(world, 10);
   // 1.19 mm measured; 2.05 mm with springs that ignore their load.
   EXPECT_LT(maxDrift(world, ids, 20.0), 0.0016);
 }
@@ -48,13 +54,7 @@ TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
 // every layer under it, each loaded more than the one above.
 TEST(Stacking, PyramidOfOneHundredTwentyCubesStands) {
   World world;
-  world.createBody(groundSlab());
-  std::vector<BodyId> ids;
-  for (int row = 0; row < 15; ++row) {
-    for (int i = 0; i < 15 - row; ++i) {
-      ids.push_back(world.createBody(cube(Vec3(-0.5 * (14 - row) + i, 0.5 + row, 0.0))));
-    }
-  }
+  const std::vector<BodyId> ids = pyramid(world, 15);
   const double topHeight = world.body(ids.back()).position().y();
   // 3.9 mm measured, most of it the first half second, while the contacts first take the load.
   EXPECT_LT(maxDrift(world, ids, 20.0), 0.006);
