@@ -4,10 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(tumble_engine
   src/body.cpp
   src/contact_solver.cpp
-  src/free_rotation_splitting.cpp
-  src/gyroscopic.cpp
+  src/integrators.cpp
   src/mass_properties.cpp
-  src/rotation_update.cpp
   src/scene_build.cpp
   src/scene_names.cpp
   src/scene_reader.cpp
@@ -15,6 +13,7 @@ add_library(tumble_engine
   src/snapshot.cpp
   src/snapshot_codec.cpp
   src/world.cpp
+  src/world_step.cpp
   src/world_sleep.cpp
 )
 add_library(tumble::engine ALIAS tumble_engine)

@@ -90,9 +90,10 @@ void statistics(const World& world) {
   ImGui::Text("bodies %zu, manifolds %zu, contact points %zu", world.bodyCount(),
               world.contacts().size(), points);
   const StepProfile& p = world.profile();
-  ImGui::Text("ms  collide %.3f  prepare %.3f", p.collide, p.prepare);
-  ImGui::Text("    integrate %.3f  solve %.3f", p.integrate, p.solve);
-  ImGui::Text("    relax %.3f  total %.3f", p.relax, p.total);
+  ImGui::Text("last step %.3f ms", p.total);
+  for (const StepProfile::Stage& stage : StepProfile::kStages) {
+    ImGui::Text("  %-20s %.3f", stage.name, p.*stage.ms);
+  }
   ImGui::Text("kinetic energy %.4f J", world.kineticEnergy());
   const Vec3 L = world.angularMomentum();
   ImGui::Text("L (%.3f, %.3f, %.3f)", L.x(), L.y(), L.z());

@@ -1,6 +1,7 @@
 #pragma once
 // The world: owns bodies and advances them by fixed time steps.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -18,17 +19,44 @@ namespace tumble {
 namespace detail {
 class ImpulseSolver;
 class SnapshotCodec;
+struct StepContext;
 }
 
-/// Wall-clock milliseconds the last step spent in each stage.
+/// Wall-clock milliseconds the last step spent in each stage, summed over its substeps (and over
+/// the pieces of a step longer than the longest contact step). The stages run in this order.
 struct StepProfile {
-  double collide = 0.0;    ///< broadphase, narrowphase, manifolds
-  double prepare = 0.0;    ///< contact constraints: lever arms, effective masses
-  double integrate = 0.0;  ///< velocities and positions, all substeps
-  double solve = 0.0;      ///< warm start and biased velocity iterations, all substeps
-  double relax = 0.0;      ///< bias-free iterations and restitution
-  double total = 0.0;      ///< the whole step
+  double collide = 0.0;              ///< margin, broadphase, narrowphase, manifolds, waking
+  double prepareContacts = 0.0;      ///< constraints: lever arms, effective masses, softness
+  double integrateVelocities = 0.0;  ///< forces and gravity into velocities, each substep
+  double warmStart = 0.0;            ///< last step's impulses applied again, each substep
+  double solve = 0.0;                ///< biased velocity passes and the split impulse
+  double integratePositions = 0.0;   ///< poses from velocities and push; contact-free bodies
+  double relax = 0.0;                ///< bias-free velocity passes
+  double restitution = 0.0;          ///< impacts resolved before the first and after each substep
+  double storeImpulses = 0.0;        ///< impulses written back for the next step's warm start
+  double finalizeBodies = 0.0;       ///< damping, sleeping, the finiteness check
+  double total = 0.0;                ///< the whole step
+
+  /// The stages in the order the step runs them (total excluded), for tables and plots.
+  struct Stage {
+    const char* name;           ///< snake_case, as in the benchmark's CSV columns
+    double StepProfile::*ms;  ///< the field it fills
+  };
+  static const std::array<Stage, 10> kStages;
 };
+
+inline constexpr std::array<StepProfile::Stage, 10> StepProfile::kStages{{
+    {"collide", &StepProfile::collide},
+    {"prepare_contacts", &StepProfile::prepareContacts},
+    {"integrate_velocities", &StepProfile::integrateVelocities},
+    {"warm_start", &StepProfile::warmStart},
+    {"solve", &StepProfile::solve},
+    {"integrate_positions", &StepProfile::integratePositions},
+    {"relax", &StepProfile::relax},
+    {"restitution", &StepProfile::restitution},
+    {"store_impulses", &StepProfile::storeImpulses},
+    {"finalize_bodies", &StepProfile::finalizeBodies},
+}};
 
 /// What the last step had to leave out or could not promise. All clear in a healthy scene; a
 /// demo or game should show it when it is not, since each item is a contact that may be missed.
@@ -179,14 +207,20 @@ private:
   };
 
   Body& mutableBody(BodyId id);
-  void solveStep(double dt);
-  void integrateVelocities(double h);
-  void integratePositions(double h);
+
+  // The stages of a step (world_step.cpp; the integration stages in integrators.cpp).
+  void stepPiece(const detail::StepContext& step, StepProfile& profile);
+  /// Finds this piece's contacts, and wakes the islands they join.
+  void collide(double dt);
+  /// Builds the contact constraints for substeps of `h` seconds.
+  void prepareContacts(double h);
   /// Marks the awake dynamic bodies that no contact point touches (under the splitting
-  /// integrators); returns whether any body still needs the substeps.
+  /// integrators) and lists the rest, which take the substeps; returns whether any does.
   bool markFreeBodies();
   /// Moves the marked bodies over the whole step at once.
   void integrateFreeBodies(double dt);
+  void integrateVelocities(double h);
+  void integratePositions(double h);
   void applyDamping(double dt);
   void saveMotion();
   void restoreMotion();
@@ -215,6 +249,7 @@ private:
   std::vector<Body*> bodyBySlot_;
   std::vector<std::uint32_t> islandParent_;  // union-find over slots, rebuilt every step
   std::vector<char> freeBody_;  // per slot, from markFreeBodies: skips the substeps this step
+  std::vector<std::uint32_t> substepped_;  // slots that take the substeps, from markFreeBodies
   std::unique_ptr<detail::ImpulseSolver> solver_;
   StepProfile profile_;
   StepWarnings warnings_;

@@ -1,0 +1,288 @@
+// Integration: the angular integrators as pure functions of one body's state
+// (tumble/integrators.h; derivations in docs/theory.md), and the world's loops that apply them to
+// its bodies, every substep for bodies in contact and once per step for the rest.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "tumble/integrators.h"
+#include "tumble/world.h"
+
+namespace tumble {
+
+Quat integrateOrientation(const Quat& orientation, const Vec3& omega, double h,
+                          RotationUpdate update) {
+  if (update == RotationUpdate::Tutorial) {
+    const Quat omegaQuat(0.0, 0.5 * h * omega.x(), 0.5 * h * omega.y(), 0.5 * h * omega.z());
+    Quat next = orientation;
+    next.coeffs() += (omegaQuat * orientation).coeffs();
+    return next.normalized();
+  }
+  const double angle = omega.norm() * h;
+  if (angle == 0.0) {
+    return orientation;
+  }
+  const Quat turn(Eigen::AngleAxisd(angle, omega / omega.norm()));
+  // Renormalising costs little and stops round-off from accumulating over millions of steps.
+  return (turn * orientation).normalized();
+}
+
+double dampingFactor(DampingModel model, double c, double dt) {
+  if (c == 0.0) {
+    return 1.0;
+  }
+  if (model == DampingModel::PerFrame) {
+    // The chapter's factor goes negative past dt = 1/c; clamp so damping never reverses motion.
+    return std::max(0.0, 1.0 - c * dt);
+  }
+  return std::exp(-c * dt);
+}
+
+Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInertia,
+                            const Vec3& omega, double h) {
+  // Body space keeps the inertia constant, so the residual and its Jacobian are cheap:
+  //   f(w) = I (w - w0) + h w x (I w),   J = I + h (skew(w) I - skew(I w)).
+  // Starting the Newton iteration at w0 makes the first residual h w0 x (I w0).
+  const Vec3 w0 = orientation.conjugate() * omega;
+  const Mat3 inertia = principalInertia.asDiagonal();
+  const Vec3 angularMomentum = principalInertia.cwiseProduct(w0);
+  const Vec3 residual = h * w0.cross(angularMomentum);
+  const Mat3 jacobian = inertia + h * (skew(w0) * inertia - skew(angularMomentum));
+  const Vec3 w1 = w0 - jacobian.partialPivLu().solve(residual);
+  return orientation * w1;
+}
+
+namespace {
+
+// The exact flow of c L_i^2 / 2 for `axisRate` c: the body turns about its axis i at c L_i.
+// Quaternion and momentum are updated in place, from one sine and cosine of the half angle.
+void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
+  const double half = 0.5 * t * axisRate * bodyMomentum[axis];
+  const double hs = std::sin(half);
+  const double hc = std::cos(half);
+  const double c = 1.0 - 2.0 * hs * hs;
+  const double s = 2.0 * hs * hc;
+  const int j = (axis + 1) % 3;
+  const int k = (axis + 2) % 3;
+  const double lj = bodyMomentum[j];
+  const double lk = bodyMomentum[k];
+  bodyMomentum[j] = c * lj + s * lk;
+  bodyMomentum[k] = -s * lj + c * lk;
+  // orientation * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
+  double* q = orientation.coeffs().data();  // x, y, z, w
+  const double w = q[3], qa = q[axis], qj = q[j], qk = q[k];
+  q[3] = hc * w - hs * qa;
+  q[axis] = hc * qa + hs * w;
+  q[j] = hc * qj + hs * qk;
+  q[k] = hc * qk - hs * qj;
+}
+
+
+// The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
+// rate L_i / I_i, and the body-frame momentum turns the opposite way, so world L is untouched.
+void rotateAboutPrincipalAxis(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
+                              int axis, double t) {
+  turnAboutBodyAxis(orientation, bodyMomentum, 1.0 / principalInertia[axis], axis, t);
+}
+
+void strangStep(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia, double h,
+                const SplittingAxes& axes) {
+  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[0], 0.5 * h);
+  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[1], 0.5 * h);
+  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[2], h);
+  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[1], 0.5 * h);
+  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[0], 0.5 * h);
+}
+
+}  // namespace
+
+void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h,
+                       int order, const SplittingAxes& axes) {
+  Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
+  if (order == 4) {
+    // Yoshida's triple jump: weights w1, w0, w1 with 2 w1 + w0 = 1 cancel the third-order error.
+    const double cubeRootTwo = std::cbrt(2.0);
+    const double outer = 1.0 / (2.0 - cubeRootTwo);
+    const double inner = 1.0 - 2.0 * outer;
+    strangStep(orientation, bodyMomentum, principalInertia, outer * h, axes);
+    strangStep(orientation, bodyMomentum, principalInertia, inner * h, axes);
+    strangStep(orientation, bodyMomentum, principalInertia, outer * h, axes);
+  } else {
+    strangStep(orientation, bodyMomentum, principalInertia, h, axes);
+  }
+  orientation.normalize();
+  omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);
+}
+
+namespace {
+
+// Kahan and Li's symmetric 15-stage composition of order 8 ("s15odr8"): the first seven weights;
+// the eighth, in the middle, is whatever makes the weights sum to one, and the last seven mirror
+// the first.
+constexpr std::array<double, 7> kOrder8Weights = {
+    0.74167036435061295344822780,  -0.40910082580003159399730010, 0.19075471029623837995387626,
+    -0.57386247111608226665638773, 0.29906418130365592384446354,  0.33462491824529818378495798,
+    0.31529309239676659663205666,
+};
+
+}  // namespace
+
+void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h) {
+  // H = |L|^2 / 2 I_m + sum over the other two axes of (1/I_i - 1/I_m) L_i^2 / 2, with I_m the
+  // median moment. |L|^2 is invariant under every part, so its flow (a turn about L by
+  // |L| h / I_m) commutes with the rest and is applied once, exactly; only the small remainder,
+  // two axis terms, goes through the composition.
+  std::array<int, 3> byMoment = {0, 1, 2};
+  std::stable_sort(byMoment.begin(), byMoment.end(),
+                   [&](int a, int b) { return principalInertia[a] < principalInertia[b]; });
+  const int smallest = byMoment[0], median = byMoment[1], largest = byMoment[2];
+  const double reference = principalInertia[median];
+  // 1/I_i - 1/I_m, written so that nearly equal moments do not cancel.
+  const double outerRate = (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
+  const double innerRate = (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
+
+  Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
+  double middleWeight = 1.0;
+  for (double weight : kOrder8Weights) middleWeight -= 2.0 * weight;
+  // Each Strang stage is outer(w/2) inner(w) outer(w/2); the outer half-turns of neighbouring
+  // stages are merged into one, so the 15 stages cost 31 turns.
+  double pending = 0.0;
+  auto stage = [&](double weight) {
+    const double t = weight * h;
+    turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending + 0.5 * t);
+    turnAboutBodyAxis(orientation, bodyMomentum, innerRate, largest, t);
+    pending = 0.5 * t;
+  };
+  for (double weight : kOrder8Weights) stage(weight);
+  stage(middleWeight);
+  for (auto it = kOrder8Weights.rbegin(); it != kOrder8Weights.rend(); ++it) stage(*it);
+  turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending);
+
+  const double momentum = bodyMomentum.norm();
+  if (momentum > 0.0) {
+    const double half = 0.5 * h * momentum / reference;
+    const Vec3 axis = (std::sin(half) / momentum) * bodyMomentum;
+    orientation = orientation * Quat(std::cos(half), axis.x(), axis.y(), axis.z());
+  }
+  orientation.normalize();
+  omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);
+}
+
+SplittingAxes defaultSplittingAxes(const Vec3& principalInertia, int order) {
+  int largest = 0;
+  int smallest = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (principalInertia[i] > principalInertia[largest]) largest = i;
+    if (principalInertia[i] < principalInertia[smallest]) smallest = i;
+  }
+  if (largest == smallest) {
+    return {0, 1, 2};
+  }
+  const int intermediate = 3 - largest - smallest;
+  return order == 4 ? SplittingAxes{smallest, largest, intermediate}
+                    : SplittingAxes{smallest, intermediate, largest};
+}
+
+void World::integrateVelocities(double h) {
+  const bool gyroscopic = settings_.angularIntegrator == AngularIntegrator::ImplicitGyroscopic;
+  for (const std::uint32_t i : substepped_) {
+    Body& b = slots_[i].body;
+    if (!b.isDynamic()) continue;
+    b.linearVelocity_ += h * (b.inverseMass_ * b.force_ + b.gravityScale_ * settings_.gravity);
+    b.angularVelocity_ += h * (b.inverseInertiaWorld_ * b.torque_);
+    if (gyroscopic && !b.isotropic_) {
+      b.angularVelocity_ =
+          implicitGyroscopicStep(b.orientation_, b.principalInertia_, b.angularVelocity_, h);
+    }
+  }
+}
+
+void World::integratePositions(double h) {
+  const AngularIntegrator integrator = settings_.angularIntegrator;
+  const bool splits =
+      integrator == AngularIntegrator::Symplectic2 || integrator == AngularIntegrator::Symplectic4;
+  for (const std::uint32_t i : substepped_) {
+    Body& b = slots_[i].body;
+    b.position_ += h * b.linearVelocity_;
+    if (splits && b.isDynamic() && !b.isotropic_) {
+      const int order = integrator == AngularIntegrator::Symplectic4 ? 4 : 2;
+      const SplittingAxes axes =
+          settings_.splittingAxes.value_or(defaultSplittingAxes(b.principalInertia_, order));
+      splitFreeRotation(b.orientation_, b.angularVelocity_, b.principalInertia_, h, order, axes);
+    } else {
+      b.orientation_ =
+          integrateOrientation(b.orientation_, b.angularVelocity_, h, settings_.rotationUpdate);
+    }
+    if (!b.isotropic_) b.refreshWorldInertia();
+  }
+}
+
+// A body that no contact point touches at the start of the step (the speculative margin has
+// already reached as far as it can travel) feels only gravity and its applied force and torque.
+// Under the splitting integrators it skips the substeps: the Tutorial and ImplicitGyroscopic
+// settings keep the chapter's substepped scheme for every body.
+bool World::markFreeBodies() {
+  const AngularIntegrator integrator = settings_.angularIntegrator;
+  const bool splits =
+      integrator == AngularIntegrator::Symplectic2 || integrator == AngularIntegrator::Symplectic4;
+  freeBody_.assign(slots_.size(), 0);
+  if (splits) {
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      const Body& b = slots_[i].body;
+      freeBody_[i] = slots_[i].alive && b.isDynamic() && !b.asleep_;
+    }
+    for (const collision::Manifold& m : collision_.manifolds()) {
+      if (m.pointCount == 0) continue;
+      freeBody_[static_cast<std::size_t>(m.ownerA >> 32)] = 0;
+      freeBody_[static_cast<std::size_t>(m.ownerB >> 32)] = 0;
+    }
+  }
+  substepped_.clear();
+  for (std::uint32_t i = 0; i < slots_.size(); ++i) {
+    const Body& b = slots_[i].body;
+    if (slots_[i].alive && b.type_ != BodyType::Static && !b.asleep_ && !freeBody_[i]) {
+      substepped_.push_back(i);
+    }
+  }
+  return !substepped_.empty();
+}
+
+// The linear motion is the substeps' own, in closed form: n substeps of v += h a, x += h v give
+// x += dt v + a dt^2 (n + 1) / 2n. The exact dt^2 / 2 would be better alone, but a body moves
+// in and out of contact, and each switch between the two would shift its energy by h v a: an
+// elastic ball would gain about 0.7% of its height a bounce. The rotation is one step of the
+// free-flight method, with any torque as a half kick on either side (world L gains dt tau).
+void World::integrateFreeBodies(double dt) {
+  const double n = settings_.substeps;
+  const double drift = 0.5 * dt * dt * (n + 1.0) / n;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (!freeBody_[i]) continue;
+    Body& b = slots_[i].body;
+    const Vec3 acceleration = b.inverseMass_ * b.force_ + b.gravityScale_ * settings_.gravity;
+    b.position_ += dt * b.linearVelocity_ + drift * acceleration;
+    b.linearVelocity_ += dt * acceleration;
+    const bool torqued = !b.torque_.isZero(0.0);
+    const Vec3 halfKick = 0.5 * dt * b.torque_;
+    if (torqued) b.angularVelocity_ += b.inverseInertiaWorld_ * halfKick;
+    if (b.isotropic_) {
+      b.orientation_ =
+          integrateOrientation(b.orientation_, b.angularVelocity_, dt, settings_.rotationUpdate);
+    } else {
+      integrateFreeRotation(b.orientation_, b.angularVelocity_, b.principalInertia_, dt);
+      b.refreshWorldInertia();
+    }
+    if (torqued) b.angularVelocity_ += b.inverseInertiaWorld_ * halfKick;
+  }
+}
+
+void World::applyDamping(double dt) {
+  for (Slot& slot : slots_) {
+    Body& b = slot.body;
+    if (!slot.alive || !b.isDynamic()) continue;
+    b.linearVelocity_ *= dampingFactor(settings_.dampingModel, b.linearDamping_, dt);
+    b.angularVelocity_ *= dampingFactor(settings_.dampingModel, b.angularDamping_, dt);
+  }
+}
+
+}  // namespace tumble
