@@ -1,4 +1,5 @@
 find_package(fcl 0.7 REQUIRED)
+find_package(TBB REQUIRED)
 
 add_library(tumble_collision
   src/aabb.cpp
@@ -18,6 +19,7 @@ add_library(tumble_collision
   src/shape.cpp
   src/support_feature.cpp
   src/validation.cpp
+  src/workers.cpp
 )
 add_library(tumble::collision ALIAS tumble_collision)
 # Headers Tumble's own libraries share but callers never see (tumble/internal/*.h): the argument
@@ -30,7 +32,7 @@ target_include_directories(tumble_collision PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(tumble_collision PUBLIC cxx_std_20)
 # FCL (and libccd behind it) stay private: no public header includes them, and only
-# src/fcl_adapter.cpp does.
+# src/fcl_adapter.cpp does. oneTBB likewise, behind src/workers.cpp.
 target_link_libraries(tumble_collision
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:tumble_options> $<BUILD_INTERFACE:tumble_internal> fcl)
+  PRIVATE $<BUILD_INTERFACE:tumble_options> $<BUILD_INTERFACE:tumble_internal> fcl TBB::tbb)

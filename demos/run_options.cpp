@@ -17,7 +17,7 @@ namespace {
 constexpr std::int64_t kMaxSteps = 1'000'000'000;
 
 // Every option takes a value; `value` is what the usage calls it.
-constexpr std::array<OptionSpec, 10> kOptions = {{{"--steps", "N"},
+constexpr std::array<OptionSpec, 11> kOptions = {{{"--steps", "N"},
                                                   {"--seconds", "T"},
                                                   {"--dt", "DT"},
                                                   {"--csv", "FILE"},
@@ -26,7 +26,8 @@ constexpr std::array<OptionSpec, 10> kOptions = {{{"--steps", "N"},
                                                   {"--integrator", "NAME"},
                                                   {"--solver", "NAME"},
                                                   {"--substeps", "N"},
-                                                  {"--iterations", "N"}}};
+                                                  {"--iterations", "N"},
+                                                  {"--threads", "N"}}};
 
 // Six significant digits: what a person typed reads back as typed ("1e-300", "0.01").
 std::string brief(double value) {
@@ -78,6 +79,8 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
       options.substeps = static_cast<int>(wholeNumber(arg, value, 1, kMaxSubsteps));
     } else if (arg == "--iterations") {
       options.iterations = static_cast<int>(wholeNumber(arg, value, 1, 1000));
+    } else if (arg == "--threads") {
+      options.threads = static_cast<int>(wholeNumber(arg, value, 0, collision::kMaxThreads));
     }
   }
   if (!haveScene) throw Error("scene: missing (tumble run SCENE ...; tumble list shows them)");
@@ -91,6 +94,7 @@ Scene applyOverrides(Scene scene, const RunOptions& options) {
   if (options.solver) scene.settings.contactSolver = *options.solver;
   if (options.substeps) scene.settings.substeps = *options.substeps;
   if (options.iterations) scene.settings.iterations = *options.iterations;
+  if (options.threads) scene.settings.threads = *options.threads;
   return scene;
 }
 

@@ -21,6 +21,7 @@ struct RunOptions {
   std::optional<ContactSolver> solver;
   std::optional<int> substeps;
   std::optional<int> iterations;
+  std::optional<int> threads;          ///< --threads N: 0 every core, 1 none (same states)
   std::optional<std::string> pngFile;  ///< --png FILE: the final frame, rendered offscreen
 };
 

@@ -2,6 +2,7 @@
 //
 //   tumble run SCENE [--steps N | --seconds T] [--csv FILE] [--every K] [--dt DT]
 //                    [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]
+//                    [--threads N]
 //   tumble list
 //
 // Exit status: 0 done, 1 the run failed part-way (a step the world refused, a CSV write error),
@@ -28,7 +29,7 @@ using tumble::demos::printable;
 constexpr const char* kUsage =
     "usage: tumble run SCENE [--steps N | --seconds T] [--csv FILE] [--every K] [--dt DT]\n"
     "                  [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]\n"
-    "                  [--png FILE]\n"
+    "                  [--threads N] [--png FILE]\n"
     "       tumble list\n"
     "SCENE is a built-in scene's name (see tumble list) or a path to a .json scene file.\n"
     "integrators: tutorial, implicit_gyroscopic, symplectic2, symplectic4\n"

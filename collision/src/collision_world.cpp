@@ -18,6 +18,41 @@ namespace tumble::collision {
 
 using detail::checkSettings;
 using detail::Collider;
+using detail::PairOutcome;
+
+namespace {
+
+// Narrowphase pairs per parallel task: each costs a few microseconds, so a task of this many
+// outweighs handing it to a thread. Reused pairs (about 0.1 us each) stay on the calling thread.
+constexpr std::size_t kPairsPerTask = 8;
+
+// One candidate pair's manifold from the narrowphase into `out`, unless a cheap bound shows the
+// pair apart first. Reads only the pair and writes only `out`, so pairs may run in any order.
+PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out) {
+  const Collider& ca = *pair.colliderA;
+  const Collider& cb = *pair.colliderB;
+  if (detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
+      margin + detail::kSeparationSlack) {
+    return PairOutcome::Separated;
+  }
+  std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,
+                                                     *cb.fcl, cb.worldPose, margin);
+  if (!m) return PairOutcome::Apart;
+  m->a = pair.a;
+  m->b = pair.b;
+  m->ownerA = ca.owner;
+  m->ownerB = cb.owner;
+  for (ContactPoint& p : m->contacts()) {
+    // The narrowphase anchors are in the shapes' frames; the solver wants the bodies'.
+    p.localA = ca.localPose.transformPoint(p.localA);
+    p.localB = cb.localPose.transformPoint(p.localB);
+  }
+  detail::recordBuild(*m, ca.worldPose, cb.worldPose, margin);
+  out = *m;
+  return PairOutcome::Built;
+}
+
+}  // namespace
 
 CollisionWorld::CollisionWorld(const CollisionSettings& settings)
     : m_settings(settings), m_impl(std::make_unique<Impl>()) {
@@ -37,6 +72,10 @@ void CollisionWorld::setSettings(const CollisionSettings& settings) {
     }
   }
 }
+
+void CollisionWorld::setThreads(int threads) { m_impl->workers.setThreads(threads); }
+
+int CollisionWorld::threads() const { return m_impl->workers.threads(); }
 
 std::size_t CollisionWorld::colliderCount() const { return m_impl->colliders.size(); }
 
@@ -108,63 +147,67 @@ void CollisionWorld::update() {
   // Sorted by (a, b) and filtered by owner, static and groups already.
   m_budget.pairsLimited = impl.broadphase.pairs(kMaxCandidatePairs, impl.rawPairs);
 
+  // Each pair's manifold is worked out on its own, into its own slot, and the slots are read in
+  // pair order afterwards, so the result cannot depend on the threads. The cache's refreshes
+  // come first, on this thread; the pairs it cannot answer go to the narrowphase, in parallel
+  // when there are threads.
+  std::vector<Manifold>& fresh = impl.spareManifolds;
+  std::vector<PairOutcome>& outcomes = impl.pairOutcomes;
+  std::vector<std::size_t>& misses = impl.cacheMisses;
+  const std::size_t pairCount = impl.rawPairs.size();
+  fresh.resize(pairCount);
+  outcomes.resize(pairCount);
+  misses.clear();
+  const double margin = m_settings.speculativeMargin;
+  std::size_t old = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
+  for (std::size_t i = 0; i < pairCount; ++i) {
+    const detail::Broadphase::Pair& pair = impl.rawPairs[i];
+    while (old < m_manifolds.size() &&
+           std::pair{m_manifolds[old].a, m_manifolds[old].b} < std::pair{pair.a, pair.b}) {
+      ++old;
+    }
+    const bool known = old < m_manifolds.size() && m_manifolds[old].a == pair.a && m_manifolds[old].b == pair.b;
+    Manifold& out = fresh[i];
+    if (known && detail::refreshFromCache(m_manifolds[old], pair.colliderA->cache,
+                                          pair.colliderB->cache, margin, out)) {
+      // The slots past the points are left as a freshly built manifold leaves them, so that a
+      // saved state does not depend on what the storage held before.
+      std::fill(out.points.begin() + static_cast<std::ptrdiff_t>(out.pointCount), out.points.end(),
+                ContactPoint{});
+      outcomes[i] = PairOutcome::Reused;
+    } else {
+      misses.push_back(i);
+    }
+  }
+  impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = misses[k];
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[i]);
+    }
+  });
+
   m_candidates.clear();
   m_cacheStats = {};
-  std::vector<Manifold>& fresh = impl.spareManifolds;
-  fresh.clear();
-  fresh.reserve(impl.rawPairs.size());  // every manifold comes from one candidate pair
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
-  const double margin = m_settings.speculativeMargin;
-  std::size_t previous = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
-  for (const detail::Broadphase::Pair& pair : impl.rawPairs) {
-    if (fresh.size() == kMaxManifolds) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < pairCount; ++i) {
+    if (kept == kMaxManifolds) {
       m_budget.manifoldsLimited = true;
       break;
     }
-    const ColliderId idA = pair.a;
-    const ColliderId idB = pair.b;
-    const Collider& ca = *pair.colliderA;
-    const Collider& cb = *pair.colliderB;
-    m_candidates.push_back({idA, idB, ca.owner, cb.owner});
-    while (previous < m_manifolds.size() &&
-           std::pair{m_manifolds[previous].a, m_manifolds[previous].b} < std::pair{idA, idB}) {
-      ++previous;
-    }
-    if (previous < m_manifolds.size() && m_manifolds[previous].a == idA &&
-        m_manifolds[previous].b == idB) {
-      Manifold& refreshed = fresh.emplace_back();
-      if (detail::refreshFromCache(m_manifolds[previous], ca.cache, cb.cache, margin, refreshed)) {
-        ++m_cacheStats.reused;
-        reused.push_back(true);
-        continue;
-      }
-      fresh.pop_back();
-    }
-    if (detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
-        margin + detail::kSeparationSlack) {
-      ++m_cacheStats.separated;
-      continue;
-    }
-    ++m_cacheStats.narrowphase;
-    std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,
-                                                       *cb.fcl, cb.worldPose, margin);
-    if (!m) {
-      continue;
-    }
-    m->a = idA;
-    m->b = idB;
-    m->ownerA = ca.owner;
-    m->ownerB = cb.owner;
-    for (ContactPoint& p : m->contacts()) {
-      // The narrowphase anchors are in the shapes' frames; the solver wants the bodies'.
-      p.localA = ca.localPose.transformPoint(p.localA);
-      p.localB = cb.localPose.transformPoint(p.localB);
-    }
-    detail::recordBuild(*m, ca.worldPose, cb.worldPose, margin);
-    fresh.push_back(*m);
-    reused.push_back(false);
+    const detail::Broadphase::Pair& pair = impl.rawPairs[i];
+    m_candidates.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
+    const PairOutcome outcome = outcomes[i];
+    if (outcome == PairOutcome::Reused) ++m_cacheStats.reused;
+    if (outcome == PairOutcome::Separated) ++m_cacheStats.separated;
+    if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++m_cacheStats.narrowphase;
+    if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
+    if (kept != i) fresh[kept] = fresh[i];
+    reused.push_back(outcome == PairOutcome::Reused);
+    ++kept;
   }
+  fresh.resize(kept);
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
   m_begin.clear();
@@ -172,7 +215,7 @@ void CollisionWorld::update() {
   m_end.clear();
   auto key = [](const Manifold& m) { return std::pair{m.a, m.b}; };
   auto event = [](const Manifold& m) { return ContactPair{m.a, m.b, m.ownerA, m.ownerB}; };
-  std::size_t old = 0;
+  old = 0;
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     Manifold& m = fresh[i];
     while (old < m_manifolds.size() && key(m_manifolds[old]) < key(m)) {

@@ -12,6 +12,7 @@
 #include "tumble/collision/collision_world.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
+#include "tumble/internal/workers.h"
 
 namespace tumble::collision {
 namespace detail {
@@ -36,6 +37,14 @@ struct Collider {
   }
 };
 
+/// What update() made of one candidate pair.
+enum class PairOutcome : std::uint8_t {
+  Reused,     ///< the cached manifold still holds: refreshed from its anchors
+  Separated,  ///< a cheap bound shows the pair apart beyond the margin: no narrowphase
+  Apart,      ///< the narrowphase found no contact within the margin
+  Built,      ///< the narrowphase built a manifold
+};
+
 inline void checkSettings(const CollisionSettings& s) {
   requireNonNegative(s.speculativeMargin, "settings.speculative_margin");
   requireNonNegative(s.matchDistance, "settings.match_distance");
@@ -57,6 +66,12 @@ struct CollisionWorld::Impl {
   std::vector<Manifold> spareManifolds;
   /// Per manifold of the update in progress: whether the pair cache refreshed it.
   std::vector<bool> reusedManifolds;
+  /// Per candidate pair of the update in progress: what became of it (filled out of order, in
+  /// parallel, read in pair order).
+  std::vector<detail::PairOutcome> pairOutcomes;
+  /// The candidate pairs of the update in progress that the pair cache could not answer.
+  std::vector<std::size_t> cacheMisses;
+  tumble::detail::Workers workers;
 
   /// The shape-derived fields of a collider whose shape is set.
   static void setShapeFields(Collider& c, detail::FclShapeCache& shapes) {

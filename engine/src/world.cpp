@@ -12,6 +12,7 @@
 #include "contact_solver.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
+#include "tumble/internal/workers.h"
 
 namespace tumble {
 
@@ -43,6 +44,7 @@ void validate(const WorldSettings& settings) {
   requirePositive(settings.sleepLinearSpeed, "sleep_linear_speed");
   requirePositive(settings.sleepAngularSpeed, "sleep_angular_speed");
   requirePositive(settings.sleepTime, "sleep_time");
+  detail::requireThreadCount(settings.threads);
   if (settings.splittingAxes) {
     const SplittingAxes& axes = *settings.splittingAxes;
     std::array<bool, 3> seen{};
@@ -58,6 +60,7 @@ void validate(const WorldSettings& settings) {
 World::World(const WorldSettings& settings)
     : settings_(settings), solver_(std::make_unique<detail::ImpulseSolver>()) {
   validate(settings_);
+  collision_.setThreads(settings_.threads);
 }
 
 World::~World() = default;
@@ -66,6 +69,7 @@ void World::setSettings(const WorldSettings& settings) {
   validate(settings);
   // Sleeping bodies were judged at rest under the old gravity and with sleeping on.
   const bool wakeAll = !settings.sleeping || settings.gravity != settings_.gravity;
+  collision_.setThreads(settings.threads);
   settings_ = settings;
   if (wakeAll) {
     for (Slot& slot : slots_) wakeBody(slot.body);

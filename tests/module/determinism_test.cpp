@@ -1,8 +1,10 @@
 // The same scene, stepped the same way twice in one process, must give bit-identical states:
-// replays, networked lockstep and the benchmark report all rely on it.
+// replays, networked lockstep and the benchmark report all rely on it. So must the same scene
+// stepped with any number of threads.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -72,6 +74,26 @@ std::vector<double> runSceneWithRecreate(const Scene& scene) {
   return motionState(*world);
 }
 
+// The manifolds as raw doubles: the threads split the collision work, so its output is compared
+// as well as the bodies it moves.
+std::vector<double> contactState(const World& world) {
+  std::vector<double> out;
+  for (const collision::Manifold& m : world.contacts()) {
+    out.push_back(static_cast<double>(m.a));
+    out.push_back(static_cast<double>(m.b));
+    out.insert(out.end(), m.normal.data(), m.normal.data() + 3);
+    for (const collision::ContactPoint& p : m.contacts()) {
+      out.insert(out.end(), p.position.data(), p.position.data() + 3);
+      out.push_back(p.depth);
+      out.push_back(static_cast<double>(p.id));
+      out.push_back(p.normalImpulse);
+      out.push_back(p.tangentImpulse[0]);
+      out.push_back(p.tangentImpulse[1]);
+    }
+  }
+  return out;
+}
+
 class ModuleDeterminism : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ModuleDeterminism, SameSceneTwiceIsBitIdentical) {
@@ -89,6 +111,32 @@ TEST_P(ModuleDeterminism, DestroyAndRecreateReplaysBitIdentically) {
   const std::vector<double> first = runSceneWithRecreate(scene);
   const std::vector<double> second = runSceneWithRecreate(scene);
   EXPECT_TRUE(bitIdentical(first, second));
+}
+
+TEST_P(ModuleDeterminism, AnyThreadCountGivesTheSameStates) {
+  Scene scene = loadBuiltinScene(GetParam());
+  std::vector<double> bodies[3], contacts[3];
+  std::size_t mostPairs = 0;
+  const int threadCounts[3] = {1, 2, 4};
+  for (int run = 0; run < 3; ++run) {
+    scene.settings.threads = threadCounts[run];
+    std::unique_ptr<World> world = buildWorld(scene);
+    for (int i = 0; i < stepsFor(scene); ++i) {
+      world->step(scene.dt);
+      mostPairs = std::max(mostPairs, world->collisionWorld().candidatePairs().size());
+    }
+    bodies[run] = motionState(*world);
+    contacts[run] = contactState(*world);
+  }
+  for (int run = 1; run < 3; ++run) {
+    EXPECT_TRUE(bitIdentical(bodies[0], bodies[run])) << threadCounts[run] << " threads";
+    EXPECT_TRUE(bitIdentical(contacts[0], contacts[run])) << threadCounts[run] << " threads";
+  }
+  // The pyramid and the pile give the threads several tasks' worth of pairs (32 a task), so the
+  // work is really split; the small scenes check that a few pairs stay on the calling thread.
+  if (std::string(GetParam()) == "pyramid" || std::string(GetParam()) == "pile") {
+    EXPECT_GT(mostPairs, 128u);
+  }
 }
 
 // Two worlds stepped in lockstep must not share hidden state (caches, statics).

@@ -37,14 +37,16 @@ struct StepProfile {
   double finalizeBodies = 0.0;       ///< damping, sleeping, the finiteness check
   double total = 0.0;                ///< the whole step
 
-  /// The stages in the order the step runs them (total excluded), for tables and plots.
+  /// One stage's name and field.
   struct Stage {
-    const char* name;           ///< snake_case, as in the benchmark's CSV columns
+    const char* name;         ///< snake_case, as in the benchmark's CSV columns
     double StepProfile::*ms;  ///< the field it fills
   };
+  /// The stages in the order the step runs them (total excluded), for tables and plots.
   static const std::array<Stage, 10> kStages;
 };
 
+/// The stages in the order the step runs them.
 inline constexpr std::array<StepProfile::Stage, 10> StepProfile::kStages{{
     {"collide", &StepProfile::collide},
     {"prepare_contacts", &StepProfile::prepareContacts},

@@ -46,6 +46,11 @@ struct WorldSettings {
   double sleepLinearSpeed = 0.05;     ///< m/s, below which a body counts as resting
   double sleepAngularSpeed = 0.1;     ///< rad/s, below which a body counts as resting
   double sleepTime = 0.5;             ///< s a whole island must rest before it sleeps
+
+  /// Threads the step may use: 1 runs it all on the calling thread, 0 uses every core, n at
+  /// most n (up to collision::kMaxThreads, 256). The states are the same, bit for bit, for any count, so it is how a
+  /// process runs the world, not part of it: scenes and snapshots do not store it.
+  int threads = 0;
 };
 
 /// The chapter's integrator, orientation update and damping: for comparison and teaching.

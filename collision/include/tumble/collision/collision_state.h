@@ -15,6 +15,9 @@ namespace tumble::collision {
 /// Bits a collider belongs to or collides with when nothing narrower is given: all of them.
 inline constexpr std::uint32_t kAllGroups = 0xFFFFFFFFu;
 
+/// The most worker threads a collision world (and an engine world) accepts.
+inline constexpr int kMaxThreads = 256;
+
 /// Tuning that CollisionWorld::update() reads.
 struct CollisionSettings {
   /// m. Pairs closer than this are reported with negative depth so that a solver can stop a fast

@@ -89,6 +89,13 @@ public:
   /// Throws tumble::Error naming the field on a negative or non-finite value.
   void setSettings(const CollisionSettings& settings);
 
+  /// Threads update() may work on pairs with: 1 keeps it on the calling thread, 0 uses every
+  /// core. The manifolds and events are the same, bit for bit, for any count. Throws
+  /// tumble::Error naming `threads` outside 0 to kMaxThreads.
+  void setThreads(int threads);
+  /// The count last set (0: every core).
+  int threads() const;
+
   /// Throws tumble::Error naming the field on a bad shape or pose; the world is then unchanged.
   ColliderId add(const ColliderDef& def);
   /// The collider's manifolds end at the next update(). Throws on an unknown id.
