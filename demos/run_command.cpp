@@ -127,8 +127,9 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
   std::printf("  integrator %s, solver %s, substeps %d, iterations %d\n",
               std::string(integratorName(s.angularIntegrator)).c_str(),
               std::string(solverName(s.contactSolver)).c_str(), s.substeps, s.iterations);
-  std::printf("  cost                     %.4f ms per step\n",
-              steps ? 1e3 * stepSeconds / double(steps) : 0.0);
+  const std::string threads = s.threads == 0 ? std::string("every core") : std::to_string(s.threads);
+  std::printf("  cost                     %.4f ms per step (threads: %s)\n",
+              steps ? 1e3 * stepSeconds / double(steps) : 0.0, threads.c_str());
   std::printf("  kinetic energy           %.12f J -> %.12f J (%s)\n", start.energy, end.energy,
               describeChange(start.energy, end.energy, "J", "the energy").c_str());
   printVector("linear momentum start", start.momentum);

@@ -129,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(SceneCli, SceneCliCsv,
 TEST(SceneCli, OverridesReachTheWorld) {
   const Result result =
       runCli("run dzhanibekov --seconds 0.5 --dt 0.01 --integrator symplectic4 --solver "
-             "sequential_impulse --substeps 3 --iterations 4");
+             "sequential_impulse --substeps 3 --iterations 4 --threads 2");
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_NE(result.out.find("steps 50 of 0.010000 s"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("integrator symplectic4, solver sequential_impulse, substeps 3, "
@@ -137,6 +137,7 @@ TEST(SceneCli, OverridesReachTheWorld) {
             std::string::npos)
       << result.out;
   EXPECT_NE(result.out.find("local y axis reversals"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("(threads: 2)"), std::string::npos) << result.out;
 }
 
 TEST(SceneCli, RunsAPathToAnyJsonFile) {
@@ -176,6 +177,8 @@ TEST(SceneCli, BadArgumentsExitWithStatus2) {
       {"run tower --integrator rk4", "--integrator = rk4: unknown"},
       {"run tower --solver pgs", "--solver = pgs: unknown"},
       {"run tower --substeps 0", "--substeps = 0"},
+      {"run tower --threads 257", "--threads = 257"},
+      {"run tower --threads -1", "--threads = -1"},
       {"run tower --iterations 99999999999999999999", "--iterations"},
       {"run tower --frobnicate 1", "--frobnicate: unknown option"},
       {"run tower --fast", "--fast: unknown option; tumble run takes --steps N, --seconds T"},

@@ -152,6 +152,11 @@ TEST_F(BadInput, Settings) {
   settings = WorldSettings{};
   settings.sleepLinearSpeed = kNaN;
   expectRejected([&] { world.setSettings(settings); }, {"sleep_linear_speed"});
+  for (int threads : {-1, collision::kMaxThreads + 1}) {
+    settings = WorldSettings{};
+    settings.threads = threads;
+    expectRejected([&] { world.setSettings(settings); }, {"threads", std::to_string(threads)});
+  }
   settings = WorldSettings{};
   settings.splittingAxes = SplittingAxes{0, 0, 1};
   expectRejected([&] { world.setSettings(settings); }, {"splitting_axes"});
