@@ -35,6 +35,14 @@ public:
   virtual void step() = 0;
   /// The states of the scene's bodies, in SceneSpec::bodies order (static bodies included).
   virtual void readStates(std::vector<BodyState>& out) const = 0;
+
+  // An engine that times the stages of its own step reports them here; the others keep these
+  // defaults and leave the CSV's stage columns blank.
+  /// The stages, in the order the step runs them: one CSV column each.
+  virtual std::vector<std::string> stageNames() const { return {}; }
+  /// Mean ms per step in each of stageNames() over the steps since build() or the last call.
+  /// Each call starts the count afresh, so a call before the timed steps leaves untimed ones out.
+  virtual std::vector<double> takeStageMilliseconds() { return {}; }
 };
 
 std::unique_ptr<EngineAdapter> makeTumbleAdapter();

@@ -1,5 +1,6 @@
 #include "csv_output.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <stdexcept>
 
@@ -32,13 +33,21 @@ std::string stem(const std::string& path) {
 
 }  // namespace
 
-CsvOutput::CsvOutput(const std::string& runsPath)
+CsvOutput::CsvOutput(const std::string& runsPath,
+                     const std::vector<std::unique_ptr<EngineAdapter>>& adapters)
     : runs_(open(runsPath)),
       scaling_(open(stem(runsPath) + "-scaling.csv")),
       info_(open(stem(runsPath) + "-info.csv")) {
+  for (const auto& adapter : adapters)
+    for (const std::string& name : adapter->stageNames())
+      if (std::find(stageColumns_.begin(), stageColumns_.end(), name) == stageColumns_.end())
+        stageColumns_.push_back(name);
+  std::string stages;
+  for (const std::string& name : stageColumns_) stages += ",stage_" + name + "_ms";
   runs_ << "engine,scene,preset,dt,steps,status,wall_s,wall_s_per_sim_s,ms_per_step,error_name,"
-           "error_unit,error,figures\n";
-  scaling_ << "engine,bodies,steps,ms_per_step,ms_per_step_per_body,status\n";
+           "error_unit,error,figures"
+        << stages << '\n';
+  scaling_ << "engine,bodies,steps,ms_per_step,ms_per_step_per_body,status" << stages << '\n';
   info_ << "record,engine,scene,name,value\n";
 }
 
@@ -52,13 +61,24 @@ void CsvOutput::write(const RunResult& run) {
   for (std::size_t i = 0; i < run.measurement.figures.size(); ++i)
     runs_ << (i ? ";" : "") << run.measurement.figures[i].name << '='
           << run.measurement.figures[i].value;
+  writeStages(runs_, run.stages);
   runs_ << '\n' << std::flush;
 }
 
 void CsvOutput::write(const ScalingPoint& point) {
   scaling_ << point.engine << ',' << point.bodies << ',' << point.steps << ',' << point.msPerStep
-           << ',' << point.msPerStep / point.bodies << ',' << point.status << '\n'
-           << std::flush;
+           << ',' << point.msPerStep / point.bodies << ',' << point.status;
+  writeStages(scaling_, point.stages);
+  scaling_ << '\n' << std::flush;
+}
+
+// A stage the row's engine does not time is left blank, never written as 0.
+void CsvOutput::writeStages(std::ostream& out, const std::vector<Figure>& stages) const {
+  for (const std::string& column : stageColumns_) {
+    out << ',';
+    for (const Figure& stage : stages)
+      if (stage.name == column) out << stage.value;
+  }
 }
 
 void CsvOutput::info(const std::string& record, const std::string& engine,

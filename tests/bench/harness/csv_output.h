@@ -18,13 +18,15 @@ struct ScalingPoint {
   long steps = 0;  // timed steps
   double msPerStep = 0.0;
   std::string status;
+  std::vector<Figure> stages;  // as in RunResult
 };
 
 class CsvOutput {
 public:
-  /// Opens `runsPath`, and beside it `<stem>-scaling.csv` and `<stem>-info.csv`; throws
+  /// Opens `runsPath`, and beside it `<stem>-scaling.csv` and `<stem>-info.csv`, with a
+  /// `stage_<name>_ms` column for each stage any of `adapters` times; throws
   /// std::runtime_error if a file cannot be written.
-  explicit CsvOutput(const std::string& runsPath);
+  CsvOutput(const std::string& runsPath, const std::vector<std::unique_ptr<EngineAdapter>>& adapters);
   void write(const RunResult& run);
   void write(const ScalingPoint& point);
   /// Everything the report needs to say about the engines and scenes of this sweep.
@@ -34,6 +36,8 @@ public:
 private:
   void info(const std::string& record, const std::string& engine, const std::string& scene,
             const std::string& name, const std::string& value);
+  void writeStages(std::ostream& out, const std::vector<Figure>& stages) const;
+  std::vector<std::string> stageColumns_;
   std::ofstream runs_, scaling_, info_;
 };
 

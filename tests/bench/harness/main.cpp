@@ -10,7 +10,8 @@
 // engine past 180 s on one scene runs none of its remaining presets there (all recorded as
 // skipped). --quick runs the default preset at 1/60 s over short durations (and a small scaling
 // run). The CSV's siblings FILE-scaling.csv and FILE-info.csv hold the scaling points and the
-// versions, presets and substitutions.
+// versions, presets and substitutions. Rows of an engine that times the stages of its own step
+// (Tumble) carry a stage_<name>_ms column per stage: the mean over the timed steps.
 
 #include <algorithm>
 #include <chrono>
@@ -105,7 +106,7 @@ int run(const Options& o) {
     if (o.scenes.empty() || o.scenes.count(scene.spec.name)) scenes.push_back(std::move(scene));
   if (!o.scenesOn) scenes.clear();
 
-  CsvOutput out(o.csv);
+  CsvOutput out(o.csv, adapters);
   out.writeInfo(adapters, scenes);
   const int sweepRate = [&] {
     for (int r : o.rates)

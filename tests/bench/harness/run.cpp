@@ -30,7 +30,12 @@ using Clock = std::chrono::steady_clock;
 constexpr double kShortRunSeconds = 0.05;
 constexpr int kMaxRepeats = 5;
 
-double timeRepeat(EngineAdapter& adapter, const SceneSpec& spec, const std::string& preset,
+struct Repeat {
+  double seconds = 0.0;
+  std::vector<Figure> stages;
+};
+
+Repeat timeRepeat(EngineAdapter& adapter, const SceneSpec& spec, const std::string& preset,
                   double dt, long steps) {
   adapter.build(spec, preset, dt);
   Clock::duration stepping{};
@@ -39,7 +44,7 @@ double timeRepeat(EngineAdapter& adapter, const SceneSpec& spec, const std::stri
     adapter.step();
     stepping += Clock::now() - start;
   }
-  return std::chrono::duration<double>(stepping).count();
+  return {std::chrono::duration<double>(stepping).count(), takeStages(adapter)};
 }
 
 }  // namespace
@@ -48,6 +53,35 @@ std::string csvSafe(std::string text) {
   for (char& c : text)
     if (c == ',' || c == '\n' || c == '\r' || c == '"' || c == ';') c = ' ';
   return text;
+}
+
+std::vector<Figure> takeStages(EngineAdapter& adapter) {
+  const std::vector<std::string> names = adapter.stageNames();
+  const std::vector<double> means = adapter.takeStageMilliseconds();
+  std::vector<Figure> stages;
+  for (std::size_t i = 0; i < names.size() && i < means.size(); ++i)
+    stages.push_back({names[i], means[i]});
+  return stages;
+}
+
+double readNumber(std::istream& in) {
+  std::string line;
+  std::getline(in, line);
+  return std::stod(line);
+}
+
+void writeFigures(std::ostream& out, const std::vector<Figure>& figures) {
+  out << figures.size() << '\n';
+  for (const Figure& f : figures) out << f.name << '\n' << f.value << '\n';
+}
+
+std::vector<Figure> readFigures(std::istream& in) {
+  std::vector<Figure> figures(static_cast<std::size_t>(readNumber(in)));
+  for (Figure& f : figures) {
+    std::getline(in, f.name);
+    f.value = readNumber(in);
+  }
+  return figures;
 }
 
 RunResult runScene(EngineAdapter& adapter, const BenchScene& scene, const std::string& preset,
@@ -80,6 +114,7 @@ RunResult runScene(EngineAdapter& adapter, const BenchScene& scene, const std::s
       }
       meter->observe(static_cast<double>(i) * dt, states);
     }
+    run.stages = takeStages(adapter);
     run.measurement = meter->result();
     run.wallSeconds = std::chrono::duration<double>(stepping).count();
     if (run.status != "ok") {
@@ -87,9 +122,12 @@ RunResult runScene(EngineAdapter& adapter, const BenchScene& scene, const std::s
     } else {
       double spent = run.wallSeconds;
       for (int r = 0; r < kMaxRepeats && spent < kShortRunSeconds; ++r) {
-        const double again = timeRepeat(adapter, spec, preset, dt, planned);
-        run.wallSeconds = std::min(run.wallSeconds, again);
-        spent += again;
+        Repeat again = timeRepeat(adapter, spec, preset, dt, planned);
+        if (again.seconds < run.wallSeconds) {
+          run.wallSeconds = again.seconds;
+          run.stages = std::move(again.stages);
+        }
+        spent += again.seconds;
       }
     }
   } catch (const std::exception& e) {
@@ -107,39 +145,29 @@ RunResult runScene(EngineAdapter& adapter, const BenchScene& scene, const std::s
 
 namespace {
 
-// One field per line, numbers at full precision: the child's result crosses a pipe.
+// The child's RunResult, one field a line.
 std::string serialize(const RunResult& r) {
   std::ostringstream out;
   out.precision(17);
   out << r.steps << '\n' << r.status << '\n' << r.wallSeconds << '\n' << r.simulatedSeconds << '\n'
       << r.measurement.errorName << '\n' << r.measurement.errorUnit << '\n' << r.measurement.error
-      << '\n' << r.measurement.figures.size() << '\n';
-  for (const Figure& f : r.measurement.figures) out << f.name << '\n' << f.value << '\n';
+      << '\n';
+  writeFigures(out, r.measurement.figures);
+  writeFigures(out, r.stages);
   return out.str();
-}
-
-double number(std::istream& in) {
-  std::string line;
-  std::getline(in, line);
-  return std::stod(line);  // also reads "inf" and "nan"
 }
 
 void deserialize(const std::string& text, RunResult& r) {
   std::istringstream in(text);
-  r.steps = static_cast<long>(number(in));
+  r.steps = static_cast<long>(readNumber(in));
   std::getline(in, r.status);
-  r.wallSeconds = number(in);
-  r.simulatedSeconds = number(in);
+  r.wallSeconds = readNumber(in);
+  r.simulatedSeconds = readNumber(in);
   std::getline(in, r.measurement.errorName);
   std::getline(in, r.measurement.errorUnit);
-  r.measurement.error = number(in);
-  const auto figures = static_cast<std::size_t>(number(in));
-  for (std::size_t i = 0; i < figures; ++i) {
-    Figure f;
-    std::getline(in, f.name);
-    f.value = number(in);
-    r.measurement.figures.push_back(f);
-  }
+  r.measurement.error = readNumber(in);
+  r.measurement.figures = readFigures(in);
+  r.stages = readFigures(in);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
 // One timed run: an engine, a scene, a preset and a time step.
 
+#include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "bench_scene.h"
 #include "engine_adapter.h"
@@ -16,6 +18,7 @@ struct RunResult {
   double wallSeconds = 0.0;  // in step() calls only
   double simulatedSeconds = 0.0;
   Measurement measurement;
+  std::vector<Figure> stages;  // mean ms per timed step in each stage the engine times itself
 };
 
 /// A body further than this from the origin has flown off (m): every scene fits in 100 m.
@@ -35,5 +38,15 @@ RunResult runSceneIsolated(EngineAdapter& adapter, const BenchScene& scene,
 
 /// A one-line form of `text` safe inside a CSV field.
 std::string csvSafe(std::string text);
+
+/// The adapter's stage timings (EngineAdapter::takeStageMilliseconds) by name; none for most.
+std::vector<Figure> takeStages(EngineAdapter& adapter);
+
+// A child's answer crosses a pipe as text: one field per line, numbers at full precision.
+/// Reads one line as a number (also "inf" and "nan"); throws std::invalid_argument otherwise.
+double readNumber(std::istream& in);
+/// The count, then each name and value on lines of their own.
+void writeFigures(std::ostream& out, const std::vector<Figure>& figures);
+std::vector<Figure> readFigures(std::istream& in);
 
 }  // namespace bench

@@ -14,12 +14,13 @@ namespace bench {
 
 namespace {
 
-// Steps, then ms per step, one a line: the child's answer.
+// Steps, ms per step and the stages, one field a line: the child's answer.
 std::string timeCount(EngineAdapter& adapter, const ScalingPlan& plan, int count) {
   using Clock = std::chrono::steady_clock;
   adapter.build(restingSpherePile(count), "default", plan.dt);
   const int timed = plan.timedSteps(count);
   for (int i = 0; i < plan.settleSteps; ++i) adapter.step();
+  adapter.takeStageMilliseconds();  // the settle steps' stages are not timed either
   Clock::duration stepping{};
   for (int i = 0; i < timed; ++i) {
     const Clock::time_point start = Clock::now();
@@ -29,6 +30,7 @@ std::string timeCount(EngineAdapter& adapter, const ScalingPlan& plan, int count
   std::ostringstream out;
   out.precision(17);
   out << timed << '\n' << 1e3 * std::chrono::duration<double>(stepping).count() / timed << '\n';
+  writeFigures(out, takeStages(adapter));
   return out.str();
 }
 
@@ -45,8 +47,13 @@ std::vector<ScalingPoint> runScaling(EngineAdapter& adapter, const ScalingPlan& 
         runInChild([&] { return timeCount(adapter, plan, count); }, plan.timeLimitSeconds);
     if (child.ok) {
       std::istringstream in(child.text);
-      in >> point.steps >> point.msPerStep;
-      if (!in) point.status = "error: unreadable result";
+      try {
+        point.steps = static_cast<long>(readNumber(in));
+        point.msPerStep = readNumber(in);
+        point.stages = readFigures(in);
+      } catch (const std::exception&) {
+        point.status = "error: unreadable result";
+      }
     } else {
       point.status = csvSafe(child.failure);
     }

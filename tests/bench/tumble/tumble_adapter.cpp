@@ -32,6 +32,8 @@ public:
     world_ = std::make_unique<tumble::World>(settings);
     ids_.clear();
     dt_ = dt;
+    stageSums_ = {};
+    profiledSteps_ = 0;
     for (const BodySpec& spec : scene.bodies) {
       tumble::BodyDef def;
       def.name = spec.name;
@@ -56,7 +58,27 @@ public:
     }
   }
 
-  void step() override { world_->step(dt_); }
+  void step() override {
+    world_->step(dt_);
+    const tumble::StepProfile& last = world_->profile();
+    for (const auto& stage : tumble::StepProfile::kStages) stageSums_.*stage.ms += last.*stage.ms;
+    ++profiledSteps_;
+  }
+
+  std::vector<std::string> stageNames() const override {
+    std::vector<std::string> names;
+    for (const auto& stage : tumble::StepProfile::kStages) names.emplace_back(stage.name);
+    return names;
+  }
+
+  std::vector<double> takeStageMilliseconds() override {
+    std::vector<double> means;
+    for (const auto& stage : tumble::StepProfile::kStages)
+      means.push_back(profiledSteps_ > 0 ? stageSums_.*stage.ms / profiledSteps_ : 0.0);
+    stageSums_ = {};
+    profiledSteps_ = 0;
+    return means;
+  }
 
   void readStates(std::vector<BodyState>& out) const override {
     out.resize(ids_.size());
@@ -73,6 +95,8 @@ private:
   std::unique_ptr<tumble::World> world_;
   std::vector<tumble::BodyId> ids_;
   double dt_ = 1.0 / 60.0;
+  tumble::StepProfile stageSums_;  // ms per stage, summed over the steps since the last take
+  long profiledSteps_ = 0;
 };
 
 }  // namespace
