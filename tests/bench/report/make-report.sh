@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Rebuilds docs/benchmarks.md and docs/images/bench-*.png from scratch: configures a Release
 # build, builds tumble_bench with every peer engine that is installed, runs the full sweep and
-# the scaling study into CSV, plots with gnuplot and writes the report.
+# the scaling study into CSV, plots with gnuplot and writes the report, with the CSV files it
+# was made from copied to docs/benchmarks/ to be committed beside it.
 #
 #   tests/bench/report/make-report.sh [tumble_bench options, e.g. --quick]
 #
@@ -25,6 +26,8 @@ if [ -n "$missing" ]; then
 fi
 command -v gnuplot > /dev/null || { echo "make-report.sh: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
 command -v python3 > /dev/null || { echo "make-report.sh: python3 is missing" >&2; exit 1; }
+# Before the long run: a failed run must reach the page as its status, never as a number.
+python3 "$root/tests/bench/report/test_report.py" -q
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTUMBLE_BUILD_DEMOS=OFF
 cmake --build "$build" --target tumble_bench -j"${JOBS:-2}"
@@ -42,4 +45,4 @@ end=$(date +%s)
 
 python3 "$root/tests/bench/report/make_report.py" --results "$results" --build "$build" \
   --root "$root" --runtime "$((end - start))" --args="$*"
-echo "make-report.sh: wrote $root/docs/benchmarks.md ($((end - start)) s of benchmarks)"
+echo "make-report.sh: wrote $root/docs/benchmarks.md and docs/benchmarks/*.csv ($((end - start)) s of benchmarks)"

@@ -1,10 +1,12 @@
-"""Writes docs/benchmarks.md and docs/images/bench-*.png from tumble_bench's CSV files.
+"""Writes docs/benchmarks.md and docs/images/bench-*.png from tumble_bench's CSV files, and
+copies those files to docs/benchmarks/ beside the page.
 
 Run by make-report.sh; every number in the report comes from the CSV files of that run."""
 
 import argparse
 import math
 import os
+import shutil
 
 import plots
 from results import machine, read_info, read_runs, read_scaling
@@ -13,6 +15,10 @@ PEER_ORDER = ["bullet", "ode", "mujoco"]
 # Errors below this are round-off: two runs under it are equally exact.
 ROUND_OFF = 1e-12
 SWEEP_RATE = 60
+# The CSV files the report is made from, committed beside it in docs/benchmarks/.
+CSV_FILES = {"bench.csv": "one row per run", "bench-scaling.csv": "one row per scaling point",
+             "bench-info.csv": "versions, presets, substitutions and scene facts"}
+DATA_DIR = "benchmarks"
 
 
 def fmt(value, digits=3):
@@ -31,6 +37,27 @@ def short(status):
 
 def ratio(value):
     return "n/a" if value is None else f"{value:.2f}x"
+
+
+def stage_names(rows):
+    """Every stage the rows time, in the CSV's order (the order the step runs them)."""
+    names = []
+    for r in rows:
+        names += [n for n in r.stages if n not in names]
+    return names
+
+
+def stage_cells(row, names):
+    """ms/step, each stage's ms per step with its share of that, and the time no stage covers;
+    a failed row shows its status instead."""
+    if row.status != "ok" or row.ms_per_step <= 0:
+        return [short(row.status)] + ["-"] * (len(names) + 1)
+
+    def share(ms):
+        return f"{fmt(ms)} ({100 * ms / row.ms_per_step:.1f}%)"
+    return ([fmt(row.ms_per_step, 4)] + [share(row.stages[n]) if n in row.stages else "-"
+                                         for n in names]
+            + [share(row.ms_per_step - sum(row.stages.values()))])
 
 
 class Report:
@@ -122,7 +149,15 @@ class Report:
                  "times and the fastest kept. `default` and `accurate` presets run at dt = 1/30, 1/60, "
                  "1/120 and 1/240 s; the other presets (a sweep of substeps, iterations, solver "
                  "and integrator) at 1/60 s. Ratios are Tumble's cost divided by the peer's: "
-                 "below 1 means Tumble is faster.")
+                 "below 1 means Tumble is faster. A run that did not finish `ok` shows its status "
+                 "in place of its numbers and enters no ratio.")
+        self.out()
+        files = ", ".join(f"[`{DATA_DIR}/{name}`]({DATA_DIR}/{name}) ({what})"
+                          for name, what in CSV_FILES.items())
+        self.out(f"The CSV files this page was made from are committed beside it: {files}. Rows "
+                 "of Tumble also carry its own timing of each stage of its step, one "
+                 "`stage_<name>_ms` column per stage (the mean over the timed steps of the "
+                 "repetition whose time was kept; blank for the peers, which time no stages).")
         self.out()
         if not self.peers:
             self.out("**No peer engine was built in this run**, so the comparisons below are "
@@ -141,7 +176,7 @@ class Report:
             if t is None:
                 continue
             row = [scene, f"{t.error_name} ({t.error_unit})", fmt(t.error) if t.ok else short(t.status),
-                   fmt(t.cost, 4)]
+                   fmt(t.cost, 4) if t.ok else "-"]
             for p in self.peers:
                 r = self.one(scene, p, "default", SWEEP_RATE)
                 if r is None:
@@ -231,9 +266,13 @@ class Report:
             b = self.one(scene, "bullet", "default", SWEEP_RATE)
             if t is None:
                 continue
-            if b is None or not b.ok or not t.ok:
-                bullets.append(f"{scene}: Bullet not measured (or a run failed); Tumble "
-                               f"{t.ms_per_step:.3f} ms/step, {t.error_name} {fmt(t.error)} {t.error_unit}.")
+            if not t.ok:
+                bullets.append(f"{scene} at 1/60 s: Tumble's run is `{t.status}`.")
+                continue
+            if b is None or not b.ok:
+                bullets.append(f"{scene}: Bullet {'not run' if b is None else short(b.status)}; "
+                               f"Tumble {t.ms_per_step:.3f} ms/step, {t.error_name} "
+                               f"{fmt(t.error)} {t.error_unit}.")
                 continue
             r = t.ms_per_step / b.ms_per_step
             bullets.append(f"{scene} at 1/60 s: Tumble {t.ms_per_step:.3f} ms/step against Bullet's "
@@ -281,14 +320,39 @@ class Report:
             row = [scene, wanted, gyro]
             for e in extras:
                 r = self.one(scene, "tumble", e, SWEEP_RATE)
-                if r is None or base is None or not base.ok or base.cost <= 0:
+                if r is None:
                     row.append("-")
                 elif not r.ok:
                     row.append(short(r.status))
+                elif base is None or not base.ok or base.cost <= 0:
+                    row.append("n/a")
                 else:
                     row.append(f"{ratio(r.cost / base.cost)} (err {fmt(r.error)})")
             rows.append(row)
         self.table(header, rows)
+
+    def write_stages(self):
+        self.out("## Where Tumble's step goes")
+        self.out()
+        defaults = [r for r in self.runs if r.engine == "tumble" and r.preset == "default"
+                    and r.rate == SWEEP_RATE]
+        names = stage_names(defaults)
+        if not names:
+            self.out("This run's CSV has no stage timings for Tumble.")
+            self.out()
+            return
+        self.out("Tumble's default preset at dt = 1/60 s, each stage of its step as the engine "
+                 "times it (`World::profile()`, the CSV's `stage_<name>_ms` columns), in the "
+                 "order the step runs them: ms per step and the share of the step's ms/step as "
+                 "the harness timed it. `rest` is the time in the step call that no stage covers "
+                 "(the stage timers themselves, the call).")
+        self.out()
+        rows = []
+        for scene in self.scenes:
+            t = self.one(scene, "tumble", "default", SWEEP_RATE)
+            if t is not None:
+                rows.append([scene] + stage_cells(t, names))
+        self.table(["scene", "ms/step"] + [f"`{n}`" for n in names] + ["rest"], rows)
 
     def write_scene(self, scene, image_dir, work_dir):
         facts = self.info.scenes.get(scene, {})
@@ -317,7 +381,11 @@ class Report:
         for r in sorted(self.select(scene, ok=False),
                         key=lambda r: (order.get(r.engine, 99),
                                        preset_order.get((r.engine, r.preset), 99), r.rate)):
-            row = [r.engine, r.preset, f"1/{r.rate}", r.status, fmt(r.error) if r.ok else "-",
+            if not r.ok:
+                rows.append([r.engine, r.preset, f"1/{r.rate}", r.status] +
+                            ["-"] * (3 + len(self.peers)) + [""])
+                continue
+            row = [r.engine, r.preset, f"1/{r.rate}", r.status, fmt(r.error),
                    fmt(r.cost, 4), fmt(r.ms_per_step, 4)]
             for p in self.peers:
                 base = self.one(scene, p, "default", r.rate)
@@ -359,6 +427,14 @@ class Report:
         if failures:
             self.out("Failed points: " + "; ".join(failures) + ".")
             self.out()
+        mine = sorted((p for p in self.scaling if p.engine == "tumble"), key=lambda p: p.bodies)
+        names = stage_names(mine)
+        if names:
+            self.out("Tumble's step by stage as the pile grows (as in *Where Tumble's step goes*, "
+                     "over the timed steps only):")
+            self.out()
+            self.table(["bodies", "ms/step"] + [f"`{n}`" for n in names] + ["rest"],
+                       [[str(p.bodies)] + stage_cells(p, names) for p in mine])
 
     def write_presets(self):
         self.out("## Presets")
@@ -382,6 +458,7 @@ class Report:
         self.write_summary()
         self.write_targets()
         self.write_needs()
+        self.write_stages()
         self.out("## Scenes")
         self.out()
         for scene in self.scenes:
@@ -396,6 +473,10 @@ class Report:
         self.out("The harness alone: `tumble_bench [--engines tumble,bullet,...] [--scenes a,b] "
                  "[--dts 30,60,120,240] [--quick] [--scaling] [--no-scenes] [--csv FILE]`; it "
                  "writes FILE, FILE-scaling.csv and FILE-info.csv.")
+        self.out()
+        self.out("`tests/bench/report/test_report.py` checks that a failed, exploded, timed-out, "
+                 "crashed or skipped run reaches the page as its status, never as a number or "
+                 "a ratio; `make-report.sh` runs it first.")
         with open(os.path.join(docs_dir, "benchmarks.md"), "w") as f:
             f.write("\n".join(self.lines).rstrip() + "\n")
 
@@ -407,11 +488,16 @@ def main():
     parser.add_argument("--root", required=True, help="the repository root")
     parser.add_argument("--runtime", required=True, help="seconds the benchmarks ran")
     parser.add_argument("--args", default="", help="options given to tumble_bench")
+    parser.add_argument("--docs", help="where benchmarks.md, images/ and benchmarks/*.csv go "
+                                       "(default ROOT/docs)")
     a = parser.parse_args()
     runs = read_runs(os.path.join(a.results, "bench.csv"))
     scaling = read_scaling(os.path.join(a.results, "bench-scaling.csv"))
     info = read_info(os.path.join(a.results, "bench-info.csv"))
-    docs = os.path.join(a.root, "docs")
+    docs = a.docs or os.path.join(a.root, "docs")
+    os.makedirs(os.path.join(docs, DATA_DIR), exist_ok=True)
+    for name in CSV_FILES:
+        shutil.copyfile(os.path.join(a.results, name), os.path.join(docs, DATA_DIR, name))
     for name in os.listdir(os.path.join(docs, "images")) if os.path.isdir(os.path.join(docs, "images")) else []:
         if name.startswith("bench-") and name.endswith(".png"):
             os.remove(os.path.join(docs, "images", name))

@@ -24,6 +24,7 @@ class Run:
     error_unit: str
     error: float
     figures: dict = field(default_factory=dict)
+    stages: dict = field(default_factory=dict)  # stage -> mean ms per step, in the step's order
 
     @property
     def ok(self):
@@ -42,6 +43,7 @@ class ScalingPoint:
     ms_per_step: float
     ms_per_step_per_body: float
     status: str
+    stages: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -61,19 +63,29 @@ def _figures(text):
     return out
 
 
+STAGE_PREFIX, STAGE_SUFFIX = "stage_", "_ms"
+
+
+def _stages(row):
+    """The row's stage_<name>_ms columns, in the CSV's (the step's) order; an engine that does
+    not time its stages leaves them blank."""
+    return {k[len(STAGE_PREFIX):-len(STAGE_SUFFIX)]: float(v) for k, v in row.items()
+            if k.startswith(STAGE_PREFIX) and k.endswith(STAGE_SUFFIX) and v}
+
+
 def read_runs(path):
     with open(path, newline="") as f:
         return [Run(r["engine"], r["scene"], r["preset"], float(r["dt"]), int(r["steps"]),
                     r["status"], float(r["wall_s"]), float(r["wall_s_per_sim_s"]),
                     float(r["ms_per_step"]), r["error_name"], r["error_unit"], float(r["error"]),
-                    _figures(r["figures"]))
+                    _figures(r["figures"]), _stages(r))
                 for r in csv.DictReader(f)]
 
 
 def read_scaling(path):
     with open(path, newline="") as f:
         return [ScalingPoint(r["engine"], int(r["bodies"]), int(r["steps"]), float(r["ms_per_step"]),
-                             float(r["ms_per_step_per_body"]), r["status"])
+                             float(r["ms_per_step_per_body"]), r["status"], _stages(r))
                 for r in csv.DictReader(f)]
 
 
