@@ -331,6 +331,31 @@ class Report:
             rows.append(row)
         self.table(header, rows)
 
+    def write_threads(self):
+        rows = []
+        for scene in self.scenes:
+            one = self.one(scene, "tumble", "default", SWEEP_RATE)
+            two = self.one(scene, "tumble", "threads2", SWEEP_RATE)
+            if one is None or two is None:
+                continue
+            if not one.ok or not two.ok:
+                rows.append([scene, fmt(one.ms_per_step, 4) if one.ok else short(one.status),
+                             fmt(two.ms_per_step, 4) if two.ok else short(two.status), "-"])
+                continue
+            rows.append([scene, fmt(one.ms_per_step, 4), fmt(two.ms_per_step, 4),
+                         f"{one.ms_per_step / two.ms_per_step:.2f}x"])
+        if not rows:
+            return
+        self.out("## Threads")
+        self.out()
+        self.out("Tumble's default preset on one thread (every other Tumble row of this page is on "
+                 "one thread too, as the peers are) and on two (`threads2`), at dt = 1/60 s. The "
+                 "states are the same bit for bit, so the error is too. Today the threads share out "
+                 "the collision stage's narrowphase work only; the solver's passes run on one "
+                 "thread.")
+        self.out()
+        self.table(["scene", "ms/step, 1 thread", "ms/step, 2 threads", "speed-up"], rows)
+
     def write_stages(self):
         self.out("## Where Tumble's step goes")
         self.out()
@@ -459,6 +484,7 @@ class Report:
         self.write_targets()
         self.write_needs()
         self.write_stages()
+        self.write_threads()
         self.out("## Scenes")
         self.out()
         for scene in self.scenes:

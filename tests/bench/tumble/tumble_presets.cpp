@@ -14,14 +14,25 @@ struct TumblePreset {
 // Scenes with this many bodies cost seconds per run: they get the sweep's main points only.
 constexpr std::size_t kLargeScene = 100;
 bool inLargeSceneSweep(const std::string& name) {
-  return name == "default" || name == "accurate" || name == "substeps2" || name == "substeps4" ||
+  return name == "default" || name == "accurate" || name == "threads2" || name == "substeps2" || name == "substeps4" ||
          name == "sequential_impulse" || name == "symplectic4";
 }
 
-tumble::WorldSettings defaults() { return {}; }
+// The peers step on one thread, so every preset does too unless its name says otherwise.
+tumble::WorldSettings defaults() {
+  tumble::WorldSettings s;
+  s.threads = 1;
+  return s;
+}
+
+tumble::WorldSettings twoThreads() {
+  tumble::WorldSettings s = defaults();
+  s.threads = 2;
+  return s;
+}
 
 tumble::WorldSettings accurate() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.substeps = 16;
   s.contactHertz = 120.0;  // the cap at 16 substeps
   s.iterations = 2;
@@ -32,25 +43,25 @@ tumble::WorldSettings accurate() {
 
 template <int N>
 tumble::WorldSettings substeps() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.substeps = N;
   return s;
 }
 
 tumble::WorldSettings iterations4() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.iterations = 4;
   return s;
 }
 
 tumble::WorldSettings sleepingOn() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.sleeping = true;
   return s;
 }
 
 tumble::WorldSettings sequentialImpulse() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.contactSolver = tumble::ContactSolver::SequentialImpulse;
   s.substeps = 1;
   s.iterations = 10;
@@ -59,7 +70,7 @@ tumble::WorldSettings sequentialImpulse() {
 
 template <tumble::AngularIntegrator I>
 tumble::WorldSettings integrator() {
-  tumble::WorldSettings s;
+  tumble::WorldSettings s = defaults();
   s.angularIntegrator = I;
   return s;
 }
@@ -67,8 +78,10 @@ tumble::WorldSettings integrator() {
 const std::vector<TumblePreset>& table() {
   using tumble::AngularIntegrator;
   static const std::vector<TumblePreset> presets{
-      {{"default", "WorldSettings{}: soft step, 8 substeps, 60 Hz, 1 iteration + 1 relax, symplectic2"},
+      {{"default",
+        "WorldSettings{} on one thread: soft step, 8 substeps, 60 Hz, 1 iteration + 1 relax, symplectic2"},
        false, defaults},
+      {{"threads2", "default on two threads (the same states, bit for bit)"}, true, twoThreads},
       {{"accurate", "soft step, 16 substeps, 120 Hz, 2 iterations + 2 relax, symplectic4"}, false,
        accurate},
       {{"substeps1", "default with 1 substep (contacts capped at 7.5 Hz)"}, false, substeps<1>},
