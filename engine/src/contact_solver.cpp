@@ -139,10 +139,14 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   const double splitStatic = splitDepth(staticSoftness_, h);
   bodies_ = bodies;
   push_.assign(bodies.size(), Push{});
+  starts_.assign(bodies.size(), Start{});
+  motion_.assign(bodies.size(), BodyMotion{});
+  movingSlots_.clear();
   constraints_.clear();
   pushable_.clear();
   constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
+  anyRestitution_ = false;
   for (collision::Manifold& m : manifolds) {
     Body* a = bodies[static_cast<std::size_t>(m.ownerA >> 32)];
     Body* b = bodies[static_cast<std::size_t>(m.ownerB >> 32)];
@@ -206,12 +210,15 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
     c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
     c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
-    c.startA = a->position();
-    c.startB = b->position();
-    c.startOrientationA = a->orientation();
-    c.startOrientationB = b->orientation();
+    for (const std::uint32_t slot : {c.slotA, c.slotB}) {
+      const Body& body = *bodies[slot];
+      if (body.type() == BodyType::Static || starts_[slot].known) continue;
+      starts_[slot] = {body.position(), body.orientation(), true};
+      movingSlots_.push_back(slot);
+    }
     points_ += c.pointCount;
     if (mayPush(c, h * settings.substeps)) pushable_.push_back(constraints_.size());
+    anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
     constraints_.push_back(c);
   }
 }
@@ -295,19 +302,20 @@ Vec3 smallRotation(const Quat& now, const Quat& start) {
 
 }  // namespace
 
-ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) {
-  // A static body never moves: its half costs nothing.
-  Motion m{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
-  if (c.a->type() != BodyType::Static) {
-    m.shiftA = c.a->position() - c.startA;
-    m.turnA = smallRotation(c.a->orientation(), c.startOrientationA);
+// Once per body rather than once per constraint that reads it: a cube in a pyramid is in
+// about six. A static body's motion stays zero.
+void ImpulseSolver::measureMotion() {
+  for (const std::uint32_t slot : movingSlots_) {
+    const Body& body = *bodies_[slot];
+    motion_[slot] = {body.position() - starts_[slot].position,
+                     smallRotation(body.orientation(), starts_[slot].orientation)};
   }
-  if (c.b->type() != BodyType::Static) {
-    m.shiftB = c.b->position() - c.startB;
-    m.turnB = smallRotation(c.b->orientation(), c.startOrientationB);
-  }
-  m.normalShift = (m.shiftB - m.shiftA).dot(c.normal);
-  return m;
+}
+
+ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) const {
+  const BodyMotion& a = motion_[c.slotA];
+  const BodyMotion& b = motion_[c.slotB];
+  return {a.shift, a.turn, b.shift, b.turn, (b.shift - a.shift).dot(c.normal)};
 }
 
 // The separation is tracked to first order in the bodies' motion since prepare, with lever arms
@@ -340,6 +348,8 @@ void ImpulseSolver::resolveImpacts(double h) {
   // ends it: an impact that sets a body moving towards a neighbour it then reaches within this
   // substep is found by the next pass, which carries a Newton's cradle's momentum down the row.
   // A row of n balls needs n passes at most.
+  if (!anyRestitution_) return;  // every pass would skip every constraint
+  measureMotion();
   const int maxPasses = 2 * static_cast<int>(std::min<std::size_t>(points_, 64)) + 2;
   for (int pass = 0; pass < maxPasses; ++pass) {
     bool anyImpact = false;
@@ -415,6 +425,7 @@ void ImpulseSolver::solve(double h, bool useBias) {
   const bool soft = settings_.contactSolver == tumble::ContactSolver::SoftStep;
   const double inverseH = 1.0 / h;
   ++pass_;
+  measureMotion();
   // The orders depend on the pass's place in its step only, so that every step of a resting pile
   // is solved alike and can reach a fixed point. Orders that moved on from step to step kept it
   // cycling between their four slightly different answers, micrometres and millijoules apart, for
@@ -581,6 +592,7 @@ void ImpulseSolver::solvePush(double h, bool firstPass) {
   }
   // The same orders as the velocity pass just made, which has already moved the counter on.
   const std::size_t count = pushable_.size();
+  if (count > 0) measureMotion();
   for (std::size_t n = 0; n < count; ++n) {
     Constraint& c = constraints_[pushable_[(pass_ & 2) ? count - 1 - n : n]];
     const Motion motion = motionSincePrepare(c);

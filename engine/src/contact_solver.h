@@ -105,8 +105,6 @@ private:
     Row centreRow;
     double centreSeparation;
     Softness centreSoftness;  // the manifold's, stiffened for its whole load
-    Vec3 startA, startB;              // m, centres of mass at prepare
-    Quat startOrientationA, startOrientationB;
   };
 
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
@@ -140,7 +138,10 @@ private:
     Vec3 shiftA, turnA, shiftB, turnB;
     double normalShift;  // m, (shiftB - shiftA) along the constraint's normal
   };
-  static Motion motionSincePrepare(const Constraint& c);
+  Motion motionSincePrepare(const Constraint& c) const;
+  /// Each moving body's shift and turn since prepare, for motionSincePrepare to read: once per
+  /// pass, since the bodies move between passes but not within one.
+  void measureMotion();
   void solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias);
   /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
   /// speed at the surface, both carried between the surface and `separation` (m) by the
@@ -167,6 +168,20 @@ private:
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot
+  /// A body's pose at prepare (known: some constraint reads it and it is not static), and how
+  /// far it has moved and turned since, as of the last measureMotion.
+  struct Start {
+    Vec3 position = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+    bool known = false;
+  };
+  struct BodyMotion {
+    Vec3 shift = Vec3::Zero(), turn = Vec3::Zero();
+  };
+  std::vector<Start> starts_;             // by slot
+  std::vector<BodyMotion> motion_;        // by slot; zero for static bodies
+  std::vector<std::uint32_t> movingSlots_;  // the slots with a known start, in first-use order
+  bool anyRestitution_ = false;           // whether any constraint can bounce
   bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
   std::size_t points_ = 0;
   std::uint64_t pass_ = 0;
