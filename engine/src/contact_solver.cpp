@@ -12,6 +12,8 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
+// Constraints per parallel task at prepare: each takes about half a microsecond to build.
+constexpr std::size_t kConstraintsPerTask = 32;
 // The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
 // substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
 // 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
@@ -122,7 +124,7 @@ Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, doub
 }
 
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
-                            const WorldSettings& settings, double h) {
+                            const WorldSettings& settings, double h, const Workers& workers) {
   settings_ = settings;
   passAtPrepare_ = pass_;
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
@@ -144,72 +146,32 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   movingSlots_.clear();
   constraints_.clear();
   pushable_.clear();
-  constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
   points_ = 0;
   anyRestitution_ = false;
-  for (collision::Manifold& m : manifolds) {
-    Body* a = bodies[static_cast<std::size_t>(m.ownerA >> 32)];
-    Body* b = bodies[static_cast<std::size_t>(m.ownerB >> 32)];
+  // Which manifolds are solved, then their constraints built side by side (each reads its
+  // manifold and two bodies and writes only itself), then what they share gathered in order.
+  chosen_.clear();
+  for (std::size_t i = 0; i < manifolds.size(); ++i) {
+    const collision::Manifold& m = manifolds[i];
+    const Body& a = *bodies[static_cast<std::size_t>(m.ownerA >> 32)];
+    const Body& b = *bodies[static_cast<std::size_t>(m.ownerB >> 32)];
     // Sleeping islands never touch awake ones (World wakes them first), so skipping them leaves
     // nothing unsolved.
-    const bool simulatedA = a->isDynamic() && !a->isAsleep();
-    const bool simulatedB = b->isDynamic() && !b->isAsleep();
-    if (!simulatedA && !simulatedB) continue;
-    Constraint c;
-    c.manifold = &m;
-    c.a = a;
-    c.b = b;
-    c.normal = m.normal;
-    c.tangent[0] = m.tangent1;
-    c.tangent[1] = m.tangent2;
-    c.friction = mixFriction(a->friction(), b->friction());
-    c.restitution = mixRestitution(a->restitution(), b->restitution());
-    c.rollingResistance = mixRollingResistance(a->rollingResistance(), b->rollingResistance());
-    c.spinningFriction = mixRollingResistance(a->spinningFriction(), b->spinningFriction());
-    c.normalGravity = relativeGravity(*a, *b, settings.gravity).dot(c.normal);
-    c.spinMass = angularEffectiveMass(*a, *b, c.normal);
-    c.rollingMass[0] = angularEffectiveMass(*a, *b, c.tangent[0]);
-    c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
-    c.spinImpulse = 0.0;
-    c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
-    c.pointCount = m.pointCount;
-    c.softness = (a->isDynamic() && b->isDynamic()) ? &contactSoftness_ : &staticSoftness_;
-    c.splitDepth = c.softness == &contactSoftness_ ? splitContact : splitStatic;
-    c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
-    c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
-    for (std::size_t i = 0; i < m.pointCount; ++i) {
-      const collision::ContactPoint& cp = m.points[i];
-      Point& p = c.points[i];
-      p.leverA = a->orientation() * cp.localA;
-      p.leverB = b->orientation() * cp.localB;
-      p.separation = -cp.depth;
-      p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
-      p.normalImpulse = cp.normalImpulse;
-      p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
-      push_[c.slotA].reach = std::max(push_[c.slotA].reach, p.leverA.norm());
-      push_[c.slotB].reach = std::max(push_[c.slotB].reach, p.leverB.norm());
-      p.tangentImpulse[0] = cp.tangentImpulse[0];
-      p.tangentImpulse[1] = cp.tangentImpulse[1];
-      const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
-      for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
-      p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
-      p.approachSpeed = impactSpeed(c.normalGravity,
-                                    relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
-                                    -cp.depth);
-    }
-    c.centreLeverA.setZero();
-    c.centreLeverB.setZero();
-    c.centreSeparation = 0.0;
-    double load = 0.0;
+    const bool simulatedA = a.isDynamic() && !a.isAsleep();
+    const bool simulatedB = b.isDynamic() && !b.isAsleep();
+    if (simulatedA || simulatedB) chosen_.push_back(i);
+  }
+  constraints_.resize(chosen_.size());
+  const Split split{splitContact, splitStatic};
+  workers.forEachRange(chosen_.size(), kConstraintsPerTask, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) buildConstraint(manifolds[chosen_[k]], h, split, constraints_[k]);
+  });
+  for (std::size_t k = 0; k < constraints_.size(); ++k) {
+    const Constraint& c = constraints_[k];
     for (std::size_t i = 0; i < c.pointCount; ++i) {
-      c.centreLeverA += c.points[i].leverA / double(c.pointCount);
-      c.centreLeverB += c.points[i].leverB / double(c.pointCount);
-      c.centreSeparation += c.points[i].separation / double(c.pointCount);
-      load += c.points[i].normalImpulse;
+      push_[c.slotA].reach = std::max(push_[c.slotA].reach, c.points[i].leverA.norm());
+      push_[c.slotB].reach = std::max(push_[c.slotB].reach, c.points[i].leverB.norm());
     }
-    c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
-    c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
-    c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
     for (const std::uint32_t slot : {c.slotA, c.slotB}) {
       const Body& body = *bodies[slot];
       if (body.type() == BodyType::Static || starts_[slot].known) continue;
@@ -217,10 +179,67 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       movingSlots_.push_back(slot);
     }
     points_ += c.pointCount;
-    if (mayPush(c, h * settings.substeps)) pushable_.push_back(constraints_.size());
+    if (mayPush(c, h * settings.substeps)) pushable_.push_back(k);
     anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
-    constraints_.push_back(c);
   }
+}
+
+void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Split& split,
+                                    Constraint& c) const {
+  Body* a = bodies_[static_cast<std::size_t>(m.ownerA >> 32)];
+  Body* b = bodies_[static_cast<std::size_t>(m.ownerB >> 32)];
+  c.manifold = &m;
+  c.a = a;
+  c.b = b;
+  c.normal = m.normal;
+  c.tangent[0] = m.tangent1;
+  c.tangent[1] = m.tangent2;
+  c.friction = mixFriction(a->friction(), b->friction());
+  c.restitution = mixRestitution(a->restitution(), b->restitution());
+  c.rollingResistance = mixRollingResistance(a->rollingResistance(), b->rollingResistance());
+  c.spinningFriction = mixRollingResistance(a->spinningFriction(), b->spinningFriction());
+  c.normalGravity = relativeGravity(*a, *b, settings_.gravity).dot(c.normal);
+  c.spinMass = angularEffectiveMass(*a, *b, c.normal);
+  c.rollingMass[0] = angularEffectiveMass(*a, *b, c.tangent[0]);
+  c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
+  c.spinImpulse = 0.0;
+  c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
+  c.pointCount = m.pointCount;
+  c.softness = (a->isDynamic() && b->isDynamic()) ? &contactSoftness_ : &staticSoftness_;
+  c.splitDepth = c.softness == &contactSoftness_ ? split.contact : split.immovable;
+  c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
+  c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
+    const collision::ContactPoint& cp = m.points[i];
+    Point& p = c.points[i];
+    p.leverA = a->orientation() * cp.localA;
+    p.leverB = b->orientation() * cp.localB;
+    p.separation = -cp.depth;
+    p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
+    p.normalImpulse = cp.normalImpulse;
+    p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
+    p.tangentImpulse[0] = cp.tangentImpulse[0];
+    p.tangentImpulse[1] = cp.tangentImpulse[1];
+    const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
+    for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
+    p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
+    p.approachSpeed = impactSpeed(c.normalGravity,
+                                  relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
+                                  -cp.depth);
+  }
+  c.centreLeverA.setZero();
+  c.centreLeverB.setZero();
+  c.centreSeparation = 0.0;
+  double load = 0.0;
+  for (std::size_t i = 0; i < c.pointCount; ++i) {
+    c.centreLeverA += c.points[i].leverA / double(c.pointCount);
+    c.centreLeverB += c.points[i].leverB / double(c.pointCount);
+    c.centreSeparation += c.points[i].separation / double(c.pointCount);
+    load += c.points[i].normalImpulse;
+  }
+  c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+  c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+  c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
 }
 
 void ImpulseSolver::applyImpulse(Constraint& c, const Point& p, const Vec3& impulse) {

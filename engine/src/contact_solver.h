@@ -14,6 +14,7 @@
 
 #include "tumble/body.h"
 #include "tumble/collision/manifold.h"
+#include "tumble/internal/workers.h"
 #include "tumble/world_settings.h"
 
 namespace tumble::detail {
@@ -37,8 +38,9 @@ public:
   };
 
   /// `bodies[i]` is the body whose collision owner decodes to slot i (nullptr for free slots).
+  /// The constraints are built on `workers`' threads, the same for any count.
   void prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
-               const WorldSettings& settings, double h);
+               const WorldSettings& settings, double h, const Workers& workers);
   /// Impacts within the substep h about to be solved: every point of a manifold with restitution
   /// whose gap closes within h (or that already overlaps) and that meets faster than the
   /// restitution threshold leaves at e times its impact speed, resolved as a sequence of
@@ -107,6 +109,13 @@ private:
     Softness centreSoftness;  // the manifold's, stiffened for its whole load
   };
 
+  /// Split-impulse depths (m) for constraints between two dynamic bodies and against an
+  /// immovable one.
+  struct Split {
+    double contact, immovable;
+  };
+  /// One manifold's constraint, from the manifold and its bodies alone.
+  void buildConstraint(collision::Manifold& m, double h, const Split& split, Constraint& c) const;
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
   /// Velocity along `direction` of B relative to A at the row's point, and an impulse along it.
   static double rowVelocity(const Constraint& c, const Vec3& direction, const Row& row);
@@ -165,6 +174,7 @@ private:
   static bool mayPush(const Constraint& c, double dt);
 
   std::vector<Constraint> constraints_;
+  std::vector<std::size_t> chosen_;  // the manifolds that have a constraint, in order
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot
