@@ -223,6 +223,12 @@ std::vector<std::byte> saveSnapshot(const World& world) {
   return std::move(bytes);
 }
 
+std::uint64_t stateHash(const World& world) {
+  detail::ByteWriter payload;
+  detail::SnapshotCodec::encode(world, payload);
+  return detail::fnv1a64(payload.bytes().data(), payload.bytes().size());
+}
+
 void saveSnapshot(const World& world, const std::filesystem::path& file) {
   const std::string source = describe(file);
   const std::vector<std::byte> bytes = saveSnapshot(world);

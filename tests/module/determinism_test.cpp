@@ -12,6 +12,7 @@
 
 #include "scenes/builtin_scenes.h"
 #include "tumble/scene.h"
+#include "tumble/snapshot.h"
 #include "tumble/world.h"
 
 namespace tumble::testing {
@@ -54,10 +55,16 @@ std::vector<double> motionState(const World& world) {
 // pile's 329 bodies reach the floor of their bin in 90.
 int stepsFor(const Scene& scene) { return scene.bodies.size() > 100 ? 90 : 240; }
 
-std::vector<double> runScene(const Scene& scene) {
+// The bodies' motion, for a readable first difference, and the hash of the whole state.
+struct Outcome {
+  std::vector<double> motion;
+  std::uint64_t hash;
+};
+
+Outcome runScene(const Scene& scene) {
   std::unique_ptr<World> world = buildWorld(scene);
   for (int i = 0; i < stepsFor(scene); ++i) world->step(scene.dt);
-  return motionState(*world);
+  return {motionState(*world), stateHash(*world)};
 }
 
 // Destroys a body in the middle of the slot array after a while and creates it again from its
@@ -98,11 +105,13 @@ class ModuleDeterminism : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ModuleDeterminism, SameSceneTwiceIsBitIdentical) {
   const Scene scene = loadBuiltinScene(GetParam());
-  const std::vector<double> first = runScene(scene);
-  const std::vector<double> second = runScene(scene);
-  EXPECT_TRUE(bitIdentical(first, second));
+  const Outcome first = runScene(scene);
+  const Outcome second = runScene(scene);
+  EXPECT_TRUE(bitIdentical(first.motion, second.motion));
+  EXPECT_EQ(first.hash, second.hash);
+  EXPECT_NE(first.hash, stateHash(*buildWorld(scene)));
   // The scene must actually have moved, or the comparison proves nothing.
-  EXPECT_FALSE(bitIdentical(first, motionState(*buildWorld(scene))));
+  EXPECT_FALSE(bitIdentical(first.motion, motionState(*buildWorld(scene))));
 }
 
 TEST_P(ModuleDeterminism, DestroyAndRecreateReplaysBitIdentically) {
@@ -116,6 +125,7 @@ TEST_P(ModuleDeterminism, DestroyAndRecreateReplaysBitIdentically) {
 TEST_P(ModuleDeterminism, AnyThreadCountGivesTheSameStates) {
   Scene scene = loadBuiltinScene(GetParam());
   std::vector<double> bodies[3], contacts[3];
+  std::uint64_t hashes[3] = {};
   std::size_t mostPairs = 0;
   const int threadCounts[3] = {1, 2, 4};
   for (int run = 0; run < 3; ++run) {
@@ -127,10 +137,13 @@ TEST_P(ModuleDeterminism, AnyThreadCountGivesTheSameStates) {
     }
     bodies[run] = motionState(*world);
     contacts[run] = contactState(*world);
+    hashes[run] = stateHash(*world);
   }
   for (int run = 1; run < 3; ++run) {
     EXPECT_TRUE(bitIdentical(bodies[0], bodies[run])) << threadCounts[run] << " threads";
     EXPECT_TRUE(bitIdentical(contacts[0], contacts[run])) << threadCounts[run] << " threads";
+    // Everything else a snapshot holds too: sleep state, event lists, the solver's sweep count.
+    EXPECT_EQ(hashes[0], hashes[run]) << threadCounts[run] << " threads";
   }
   // The pyramid and the pile give the threads several tasks' worth of pairs (32 a task), so the
   // work is really split; the small scenes check that a few pairs stay on the calling thread.

@@ -27,6 +27,10 @@ inline constexpr std::uint64_t kMaxSnapshotBytes = std::uint64_t{1} << 30;
 /// The world's whole state as bytes. Throws tumble::Error if they would exceed kMaxSnapshotBytes.
 std::vector<std::byte> saveSnapshot(const World& world);
 
+/// A 64-bit hash (FNV-1a) of everything a snapshot holds: two worlds with the same hash are, but
+/// for a one in 2^64 chance, in the same state bit for bit, and will step alike. It is the
+/// checksum in the header saveSnapshot writes, without the bytes.
+std::uint64_t stateHash(const World& world);
 /// Writes the world's state to `file` through a new temporary file beside it (`FILE.partial-`
 /// and 16 hex digits, created exclusively, so no other file is ever overwritten), synced and then
 /// renamed over `file`: a failed save leaves any older snapshot intact and removes the temporary.
