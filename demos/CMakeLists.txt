@@ -83,6 +83,7 @@ target_include_directories(tumble_imgui_backends PRIVATE ${TUMBLE_IMGUI_BACKEND_
 target_link_libraries(tumble_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
 
 add_executable(tumble-viewer
+  viewer/energy_history.cpp
   viewer/main.cpp
   viewer/panel.cpp
   viewer/picking.cpp

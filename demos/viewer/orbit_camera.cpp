@@ -17,19 +17,38 @@ constexpr double kFar = 1000.0;          // m
 }  // namespace
 
 void OrbitCamera::frame(const World& world, double aspect) {
+  auto boxOf = [](const Body& body) {
+    return collision::computeAabb(body.shape(), body.pose() * body.colliderPose());
+  };
+  auto join = [](const collision::Aabb& a, const collision::Aabb& b) {
+    return collision::Aabb{a.min.cwiseMin(b.min), a.max.cwiseMax(b.max)};
+  };
   collision::Aabb bounds;
   bool any = false;
   for (const bool dynamicOnly : {true, false}) {
     for (const BodyId id : world.bodyIds()) {
       const Body& body = world.body(id);
       if (dynamicOnly && !body.isDynamic()) continue;
-      const collision::Aabb box = collision::computeAabb(body.shape(), body.pose() * body.colliderPose());
-      bounds = any ? collision::Aabb{bounds.min.cwiseMin(box.min), bounds.max.cwiseMax(box.max)} : box;
+      bounds = any ? join(bounds, boxOf(body)) : boxOf(body);
       any = true;
     }
     if (any) break;
   }
   if (!any) return;
+  // What holds the moving bodies belongs in the picture too (a bin, a slope, the floor under a
+  // tower), but not a floor's far edges: each static body counts as far as it lies within half
+  // the moving bodies' own extent of them, on each axis (at least 0.5 m).
+  const Vec3 reach = (0.5 * (bounds.max - bounds.min)).cwiseMax(Vec3::Constant(0.5));
+  const collision::Aabb near{bounds.min - reach, bounds.max + reach};
+  collision::Aabb framed = bounds;
+  for (const BodyId id : world.bodyIds()) {
+    const Body& body = world.body(id);
+    if (body.isDynamic()) continue;
+    const collision::Aabb box = boxOf(body);
+    const collision::Aabb clipped{box.min.cwiseMax(near.min), box.max.cwiseMin(near.max)};
+    if ((clipped.min.array() <= clipped.max.array()).all()) framed = join(framed, clipped);
+  }
+  bounds = framed;
   target_ = 0.5 * (bounds.min + bounds.max);
   yaw_ = 0.0;
   pitch_ = 0.35;

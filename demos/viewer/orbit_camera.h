@@ -22,8 +22,8 @@ struct Ray {
 
 class OrbitCamera {
 public:
-  /// Looks at the dynamic bodies (all bodies if none is dynamic) from the front and a little
-  /// above, far enough back that their bounding sphere fits the view.
+  /// Looks at the dynamic bodies (all bodies if none is dynamic), and at the parts of static
+  /// bodies near them, from the front and a little above, far enough back that they fit.
   void frame(const World& world, double aspect);
 
   void orbit(double dxPixels, double dyPixels);

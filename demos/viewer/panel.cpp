@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <array>
+#include <cfloat>
+#include <cstdio>
 #include <string>
 
 #include "tumble/scene.h"
@@ -82,6 +84,19 @@ void overlayControls(DebugToggles& toggles) {
   ImGui::Checkbox("centres of mass", &toggles.centresOfMass);
 }
 
+void energyPlot(const EnergyHistory& energy) {
+  if (!ImGui::CollapsingHeader("Energy", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (energy.kinetic().empty()) return;
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 60.0f);
+  char label[64];
+  std::snprintf(label, sizeof label, "kinetic %.4g J", energy.kinetic().back());
+  ImGui::PlotLines("##kinetic", energy.kinetic().data(), static_cast<int>(energy.kinetic().size()), 0,
+                   label, 0.0f, FLT_MAX, size);
+  std::snprintf(label, sizeof label, "potential %+.4g J since reset", energy.potential().back());
+  ImGui::PlotLines("##potential", energy.potential().data(),
+                   static_cast<int>(energy.potential().size()), 0, label, FLT_MAX, FLT_MAX, size);
+}
+
 void statistics(const World& world) {
   if (!ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
   std::size_t points = 0;
@@ -115,6 +130,7 @@ void drawPanel(PanelState& state, const World& world) {
   settingControls(state);
   overlayControls(state.toggles);
   statistics(world);
+  energyPlot(state.energy);
   if (!state.message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", state.message.c_str());

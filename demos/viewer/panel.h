@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "debug_lines.h"
+#include "energy_history.h"
 #include "tumble/world_settings.h"
 
 namespace tumble {
@@ -25,6 +26,7 @@ struct PanelState {
   double clickForce = 200.0;            ///< N along the pick ray, for one step
   DebugToggles toggles;
   std::string message;                  ///< the last error, shown in red until the next reset
+  EnergyHistory energy;                 ///< recorded by the app after each step
 
   // Requests, set by the panel and cleared by the app once handled.
   bool loadRequested = false;           ///< open sceneNames[sceneIndex]

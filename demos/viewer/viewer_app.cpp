@@ -67,12 +67,7 @@ struct ViewerApp::State {
     panel.settings = scene.settings;
     panel.message.clear();
     grab.end();
-    // With the panel up, frame the scene in the part of the window left of it.
-    int w = 0, h = 0;
-    window.framebufferSize(w, h);
-    const double free = options.panel ? std::max(w - kPanelWidth, w / 2.0) : double(w);
-    camera.frame(*world, free / std::max(h, 1));
-    camera.pan(-(w - free) / 2.0, 0.0, h);
+    frameScene();
   }
 
   void reset() {
@@ -81,6 +76,19 @@ struct ViewerApp::State {
     world = buildWorld(edited);
     grab.end();
     panel.message.clear();
+    frameScene();
+  }
+
+  // With the panel up, the scene is framed in the part of the window left of it. The energy
+  // plot starts again with the scene.
+  void frameScene() {
+    int w = 0, h = 0;
+    window.framebufferSize(w, h);
+    const double free = options.panel ? std::max(w - kPanelWidth, w / 2.0) : double(w);
+    camera.frame(*world, free / std::max(h, 1));
+    camera.pan(-(w - free) / 2.0, 0.0, h);
+    panel.energy.clear();
+    panel.energy.record(*world);
   }
 
   // Cursor position in framebuffer pixels, the unit the camera and the screenshot use.
@@ -141,6 +149,7 @@ struct ViewerApp::State {
     try {
       grab.apply(*world);
       world->step(panel.dt);
+      panel.energy.record(*world);
       return true;
     } catch (const Error& e) {
       panel.message = e.what();

@@ -5,6 +5,8 @@ add_executable(tumble_viewer_tests
   viewer_test.cpp
   shape_mesh_test.cpp
   ${PROJECT_SOURCE_DIR}/demos/viewer/shape_mesh.cpp
+  energy_history_test.cpp
+  ${PROJECT_SOURCE_DIR}/demos/viewer/energy_history.cpp
   png_image.cpp
   viewer_process.cpp
   xvfb_display.cpp
