@@ -285,6 +285,13 @@ class Report:
             growth = points[top].ms_per_step_per_body / points[1000].ms_per_step_per_body
             bullets.append(f"Scaling: Tumble's ms/step/body at {top} bodies is {growth:.2f} times "
                            f"that at 1000 (flat would be 1.00).")
+            if "collide" in points[top].stages and "collide" in points[1000].stages:
+                per_body = {n: points[n].stages["collide"] / n for n in (1000, top)}
+                if per_body[1000] > 0:
+                    bullets.append(f"Scaling: the collide stage costs {per_body[top] * 1e3:.3f} us "
+                                   f"per body at {top} bodies against {per_body[1000] * 1e3:.3f} at "
+                                   f"1000 ({per_body[top] / per_body[1000]:.2f} times; target at "
+                                   f"most 1.30).")
         bullets.append("Every scene: see the summary above, which marks each scene ahead or "
                        "behind on accuracy and on speed at equal error.")
         for b in bullets:
