@@ -13,9 +13,9 @@ namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
 // The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
-// substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
-// 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
-// walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
+// substep bounds it like the frequency cap above (measured over 20 s, the floor's rows then
+// stiffened too: at 2 and 2.25 the 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it
+// moves 8 mm, at 3 the 100 kg cube walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
 constexpr double kMaxLoadStiffening = 2.0;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
@@ -169,8 +169,14 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     c.spinImpulse = 0.0;
     c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
     c.pointCount = m.pointCount;
-    c.softness = (a->isDynamic() && b->isDynamic()) ? &contactSoftness_ : &staticSoftness_;
-    c.splitDepth = c.softness == &contactSoftness_ ? splitContact : splitStatic;
+    const bool betweenMovingBodies = a->isDynamic() && b->isDynamic();
+    c.softness = betweenMovingBodies ? &contactSoftness_ : &staticSoftness_;
+    c.splitDepth = betweenMovingBodies ? splitContact : splitStatic;
+    // Against an immovable body the row already runs at twice the rate: stiffened for its load as
+    // well, it made a light body carrying a heavy one rock for ever (docs/solver.md, section 2b).
+    const auto springFor = [&](double mass, double impulse) {
+      return betweenMovingBodies ? loadSoftness(*c.softness, mass, impulse, h) : *c.softness;
+    };
     c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
     c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
     for (std::size_t i = 0; i < m.pointCount; ++i) {
@@ -181,7 +187,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       p.separation = -cp.depth;
       p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
       p.normalImpulse = cp.normalImpulse;
-      p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
+      p.softness = springFor(p.normalMass, p.normalImpulse);
       push_[c.slotA].reach = std::max(push_[c.slotA].reach, p.leverA.norm());
       push_[c.slotB].reach = std::max(push_[c.slotB].reach, p.leverB.norm());
       p.tangentImpulse[0] = cp.tangentImpulse[0];
@@ -205,7 +211,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     }
     c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
     c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
-    c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
+    c.centreSoftness = springFor(c.centreMass, load);
     c.startA = a->position();
     c.startB = b->position();
     c.startOrientationA = a->orientation();

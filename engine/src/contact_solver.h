@@ -72,7 +72,7 @@ private:
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double pushImpulse = 0.0;  // N s, of the split impulse, this substep only
-    Softness softness;         // the manifold's, stiffened for the point's load (loadSoftness())
+    Softness softness;         // the manifold's; between moving bodies stiffened for the point's load
     // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
     // approaching): the sequential impulse variant's restitution target.
     double approachSpeed = 0.0;
@@ -104,7 +104,7 @@ private:
     // bodies exactly as the same share applied at each point would, in one application.
     Row centreRow;
     double centreSeparation;
-    Softness centreSoftness;  // the manifold's, stiffened for its whole load
+    Softness centreSoftness;  // the manifold's; between moving bodies stiffened for its whole load
     Vec3 startA, startB;              // m, centres of mass at prepare
     Quat startOrientationA, startOrientationB;
   };

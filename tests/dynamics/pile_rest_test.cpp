@@ -61,15 +61,14 @@ std::vector<BodyId> pourPile(World& world, unsigned seed) {
 
 class PileRest : public ::testing::TestWithParam<unsigned> {};
 
-// Measured: every body asleep by 5.4 s on seeds 2 and 3 (and on three more seeds tried, by
-// 4.6 s); on seed 1 one box keeps spinning on the pile just above the sleep speed, 0.10 rad/s,
-// and its island sleeps at 23.7 s (docs/solver.md).
-TEST_P(PileRest, WithSleepingEveryBodyIsAsleepWithinThirtySeconds) {
+// Measured: every body asleep by 5.2, 6.6 and 3.9 s on seeds 1, 2 and 3, and by 6.3 s on nine
+// more seeds tried (docs/solver.md).
+TEST_P(PileRest, WithSleepingEveryBodyIsAsleepWithinTenSeconds) {
   WorldSettings settings;
   settings.sleeping = true;
   World world(settings);
   const std::vector<BodyId> ids = pourPile(world, GetParam());
-  for (int step = 1; step <= 30 * 60; ++step) world.step(kDt);
+  for (int step = 1; step <= 10 * 60; ++step) world.step(kDt);
   for (const BodyId id : ids) EXPECT_TRUE(world.body(id).isAsleep()) << world.body(id).name();
 }
 

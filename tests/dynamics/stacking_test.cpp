@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -46,7 +47,7 @@ std::vector<BodyId> pyramid(World& world, int base) {
 TEST(Stacking, PyramidOfFiftyFiveCubesStands) {
   World world;
   const std::vector<BodyId> ids = pyramid(world, 10);
-  // 1.19 mm measured; 2.05 mm with springs that ignore their load.
+  // 1.29 mm measured; 2.05 mm with springs that ignore their load.
   EXPECT_LT(maxDrift(world, ids, 20.0), 0.0016);
 }
 
@@ -56,17 +57,18 @@ TEST(Stacking, PyramidOfOneHundredTwentyCubesStands) {
   World world;
   const std::vector<BodyId> ids = pyramid(world, 15);
   const double topHeight = world.body(ids.back()).position().y();
-  // 3.9 mm measured, most of it the first half second, while the contacts first take the load.
+  // 2.7 mm measured, most of it the first half second, while the contacts first take the load.
   EXPECT_LT(maxDrift(world, ids, 20.0), 0.006);
-  // 2.29 mm measured; 4.47 mm with springs that ignore their load.
+  // 2.40 mm measured; 4.47 mm with springs that ignore their load.
   EXPECT_LT(topHeight - world.body(ids.back()).position().y(), 0.0032);
 }
 
 // Soft contacts settle where the spring carries the load: a contact carrying the weight W of the
 // bodies above it is compressed W / (m_s omega^2), the spring mass m_s being the pair's
-// effective mass m stiffened for the load up to 2 m. At the default 60 Hz (120 Hz against the
-// floor) the ten-cube tower settles 3.2 mm and the 100 kg cube on a 1 kg one 4.4 mm, half of
-// what springs of mass m gave (6.4 and 8.7 mm), with 1 iteration per substep (docs/solver.md).
+// effective mass m, between two moving bodies stiffened for the load up to 2 m. At the default
+// 60 Hz (120 Hz against the floor) the ten-cube tower settles 3.3 mm and the 100 kg cube on a
+// 1 kg one 5.2 mm, against 6.4 and 8.7 mm with springs of mass m, with 1 iteration per substep
+// (docs/solver.md).
 TEST(Stacking, TowerOfTenCubesStands) {
   World world;
   world.createBody(groundSlab());
@@ -81,6 +83,26 @@ TEST(Stacking, HeavyCubeOnALightOneSinksLessThanSixMillimetres) {
   world.createBody(cube(Vec3(0.0, 0.5, 0.0), 0.5, 1.0));
   const BodyId heavy = world.createBody(cube(Vec3(0.0, 1.5, 0.0), 0.5, 100.0));
   EXPECT_LT(maxDrift(world, {heavy}, 20.0), 0.006);
+}
+
+// A light body carrying a heavy one must come to rest once disturbed. With the floor's rows
+// stiffened for their load too, the 1 kg cube, set turning at 0.5 rad/s, kept the pair rocking
+// at 0.25 rad/s for ever; now it is down to 3e-5 rad/s by 30 s, and 4e-4 rad/s at 20 s.
+TEST(Stacking, LightCubeUnderAHeavyOneComesToRestOnceTurned) {
+  World world;
+  world.createBody(groundSlab());
+  BodyDef light = cube(Vec3(0.0, 0.5, 0.0), 0.5, 1.0);
+  light.angularVelocity = Vec3(0.5, 0.0, 0.15);
+  const BodyId lightId = world.createBody(light);
+  const BodyId heavyId = world.createBody(cube(Vec3(0.0, 1.5, 0.0), 0.5, 100.0));
+  double fastest = 0.0;  // the fastest turn rate of either over the last second of 30
+  for (int s = 1; s <= 1800; ++s) {
+    world.step(kDt);
+    if (s <= 1740) continue;
+    fastest = std::max({fastest, world.body(lightId).angularVelocity().norm(),
+                        world.body(heavyId).angularVelocity().norm()});
+  }
+  EXPECT_LT(fastest, 1e-3);
 }
 
 TEST(Stacking, ConeOnItsBaseStaysUpright) {
