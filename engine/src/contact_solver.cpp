@@ -15,9 +15,9 @@ constexpr double kMaxHertzPerSubstepRate = 0.125;
 // Constraints per parallel task at prepare: each takes about half a microsecond to build.
 constexpr std::size_t kConstraintsPerTask = 32;
 // The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
-// substep bounds it like the frequency cap above (measured over 20 s: at 2 and 2.25 the
-// 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it moves 8 mm, at 3 the 100 kg cube
-// walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
+// substep bounds it like the frequency cap above (measured over 20 s, the floor's rows then
+// stiffened too: at 2 and 2.25 the 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it
+// moves 8 mm, at 3 the 100 kg cube walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
 constexpr double kMaxLoadStiffening = 2.0;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
@@ -205,8 +205,14 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   c.spinImpulse = 0.0;
   c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
   c.pointCount = m.pointCount;
-  c.softness = (a->isDynamic() && b->isDynamic()) ? &contactSoftness_ : &staticSoftness_;
-  c.splitDepth = c.softness == &contactSoftness_ ? split.contact : split.immovable;
+  const bool betweenMovingBodies = a->isDynamic() && b->isDynamic();
+  c.softness = betweenMovingBodies ? &contactSoftness_ : &staticSoftness_;
+  c.splitDepth = betweenMovingBodies ? split.contact : split.immovable;
+  // Against an immovable body the row already runs at twice the rate: stiffened for its load as
+  // well, it made a light body carrying a heavy one rock for ever (docs/solver.md, section 2b).
+  const auto springFor = [&](double mass, double impulse) {
+    return betweenMovingBodies ? loadSoftness(*c.softness, mass, impulse, h) : *c.softness;
+  };
   c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
   c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
   for (std::size_t i = 0; i < m.pointCount; ++i) {
@@ -217,7 +223,7 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     p.separation = -cp.depth;
     p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
     p.normalImpulse = cp.normalImpulse;
-    p.softness = loadSoftness(*c.softness, p.normalMass, p.normalImpulse, h);
+    p.softness = springFor(p.normalMass, p.normalImpulse);
     p.tangentImpulse[0] = cp.tangentImpulse[0];
     p.tangentImpulse[1] = cp.tangentImpulse[1];
     const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
@@ -239,7 +245,7 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   }
   c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
   c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
-  c.centreSoftness = loadSoftness(*c.softness, c.centreMass, load, h);
+  c.centreSoftness = springFor(c.centreMass, load);
 }
 
 void ImpulseSolver::applyImpulse(Constraint& c, const Point& p, const Vec3& impulse) {
