@@ -24,7 +24,7 @@ namespace {
 
 // Narrowphase pairs per parallel task: each costs a few microseconds, so a task of this many
 // outweighs handing it to a thread. Reused pairs (about 0.1 us each) stay on the calling thread.
-constexpr std::size_t kPairsPerTask = 8;
+constexpr std::size_t kPairsPerTask = 16;
 
 // One candidate pair's manifold from the narrowphase into `out`, unless a cheap bound shows the
 // pair apart first. Reads only the pair and writes only `out`, so pairs may run in any order.

@@ -12,8 +12,6 @@ namespace tumble::detail {
 namespace {
 
 constexpr double kMaxHertzPerSubstepRate = 0.125;
-// Constraints per parallel task at prepare: each takes about half a microsecond to build.
-constexpr std::size_t kConstraintsPerTask = 32;
 // The largest ratio of a loaded row's spring mass to its own effective mass. One pass per
 // substep bounds it like the frequency cap above (measured over 20 s, the floor's rows then
 // stiffened too: at 2 and 2.25 the 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it
@@ -124,7 +122,7 @@ Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, doub
 }
 
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
-                            const WorldSettings& settings, double h, const Workers& workers) {
+                            const WorldSettings& settings, double h) {
   settings_ = settings;
   passAtPrepare_ = pass_;
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
@@ -148,8 +146,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   pushable_.clear();
   points_ = 0;
   anyRestitution_ = false;
-  // Which manifolds are solved, then their constraints built side by side (each reads its
-  // manifold and two bodies and writes only itself), then what they share gathered in order.
+  // Which manifolds are solved, then their constraints, each from its manifold and two bodies
+  // alone, then what they share gathered in order. (Built on two threads the constraints took
+  // as long as on one: the second thread's gain was lost again in the next step's collide.)
   chosen_.clear();
   for (std::size_t i = 0; i < manifolds.size(); ++i) {
     const collision::Manifold& m = manifolds[i];
@@ -163,9 +162,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   }
   constraints_.resize(chosen_.size());
   const Split split{splitContact, splitStatic};
-  workers.forEachRange(chosen_.size(), kConstraintsPerTask, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) buildConstraint(manifolds[chosen_[k]], h, split, constraints_[k]);
-  });
+  for (std::size_t k = 0; k < chosen_.size(); ++k) buildConstraint(manifolds[chosen_[k]], h, split, constraints_[k]);
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
     const Constraint& c = constraints_[k];
     for (std::size_t i = 0; i < c.pointCount; ++i) {

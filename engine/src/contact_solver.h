@@ -14,7 +14,6 @@
 
 #include "tumble/body.h"
 #include "tumble/collision/manifold.h"
-#include "tumble/internal/workers.h"
 #include "tumble/world_settings.h"
 
 namespace tumble::detail {
@@ -38,9 +37,8 @@ public:
   };
 
   /// `bodies[i]` is the body whose collision owner decodes to slot i (nullptr for free slots).
-  /// The constraints are built on `workers`' threads, the same for any count.
   void prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
-               const WorldSettings& settings, double h, const Workers& workers);
+               const WorldSettings& settings, double h);
   /// Impacts within the substep h about to be solved: every point of a manifold with restitution
   /// whose gap closes within h (or that already overlaps) and that meets faster than the
   /// restitution threshold leaves at e times its impact speed, resolved as a sequence of

@@ -7,18 +7,9 @@
 #include <cmath>
 
 #include "tumble/integrators.h"
-#include "tumble/internal/workers.h"
 #include "tumble/world.h"
 
 namespace tumble {
-namespace {
-
-// Bodies per parallel task when positions are integrated: a cone's splitting step and inertia
-// refresh take about 0.1 us, so a task of this many outweighs handing it to a thread.
-constexpr std::size_t kBodiesPerTask = 128;
-
-}  // namespace
-
 Quat integrateOrientation(const Quat& orientation, const Vec3& omega, double h,
                           RotationUpdate update) {
   if (update == RotationUpdate::Tutorial) {
@@ -210,23 +201,20 @@ void World::integratePositions(double h) {
   const AngularIntegrator integrator = settings_.angularIntegrator;
   const bool splits =
       integrator == AngularIntegrator::Symplectic2 || integrator == AngularIntegrator::Symplectic4;
-  // Each body moves on its own, so the bodies are shared out among the threads.
-  workers_->forEachRange(substepped_.size(), kBodiesPerTask, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      Body& b = slots_[substepped_[k]].body;
-      b.position_ += h * b.linearVelocity_;
-      if (splits && b.isDynamic() && !b.isotropic_) {
-        const int order = integrator == AngularIntegrator::Symplectic4 ? 4 : 2;
-        const SplittingAxes axes =
-            settings_.splittingAxes.value_or(defaultSplittingAxes(b.principalInertia_, order));
-        splitFreeRotation(b.orientation_, b.angularVelocity_, b.principalInertia_, h, order, axes);
-      } else {
-        b.orientation_ =
-            integrateOrientation(b.orientation_, b.angularVelocity_, h, settings_.rotationUpdate);
-      }
-      if (!b.isotropic_) b.refreshWorldInertia();
+  for (const std::uint32_t i : substepped_) {
+    Body& b = slots_[i].body;
+    b.position_ += h * b.linearVelocity_;
+    if (splits && b.isDynamic() && !b.isotropic_) {
+      const int order = integrator == AngularIntegrator::Symplectic4 ? 4 : 2;
+      const SplittingAxes axes =
+          settings_.splittingAxes.value_or(defaultSplittingAxes(b.principalInertia_, order));
+      splitFreeRotation(b.orientation_, b.angularVelocity_, b.principalInertia_, h, order, axes);
+    } else {
+      b.orientation_ =
+          integrateOrientation(b.orientation_, b.angularVelocity_, h, settings_.rotationUpdate);
     }
-  });
+    if (!b.isotropic_) b.refreshWorldInertia();
+  }
 }
 
 // A body that no contact point touches at the start of the step (the speculative margin has

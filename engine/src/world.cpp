@@ -58,12 +58,9 @@ void validate(const WorldSettings& settings) {
 }
 
 World::World(const WorldSettings& settings)
-    : settings_(settings),
-      solver_(std::make_unique<detail::ImpulseSolver>()),
-      workers_(std::make_unique<detail::Workers>()) {
+    : settings_(settings), solver_(std::make_unique<detail::ImpulseSolver>()) {
   validate(settings_);
   collision_.setThreads(settings_.threads);
-  workers_->setThreads(settings_.threads);
 }
 
 World::~World() = default;
@@ -73,7 +70,6 @@ void World::setSettings(const WorldSettings& settings) {
   // Sleeping bodies were judged at rest under the old gravity and with sleeping on.
   const bool wakeAll = !settings.sleeping || settings.gravity != settings_.gravity;
   collision_.setThreads(settings.threads);
-  workers_->setThreads(settings.threads);
   settings_ = settings;
   if (wakeAll) {
     for (Slot& slot : slots_) wakeBody(slot.body);

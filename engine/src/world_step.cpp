@@ -172,7 +172,7 @@ void World::prepareContacts(double h) {
     if (slots_[i].alive) bodyBySlot_[i] = &slots_[i].body;
   }
   lastSubstep_ = h;
-  solver_->prepare(collision_.manifolds(), bodyBySlot_, settings_, h, *workers_);
+  solver_->prepare(collision_.manifolds(), bodyBySlot_, settings_, h);
   solvedPoints_ = solver_->pointCount();
 }
 

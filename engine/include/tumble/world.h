@@ -19,7 +19,6 @@ namespace tumble {
 namespace detail {
 class ImpulseSolver;
 class SnapshotCodec;
-class Workers;
 struct StepContext;
 }
 
@@ -254,7 +253,6 @@ private:
   std::vector<char> freeBody_;  // per slot, from markFreeBodies: skips the substeps this step
   std::vector<std::uint32_t> substepped_;  // slots that take the substeps, from markFreeBodies
   std::unique_ptr<detail::ImpulseSolver> solver_;
-  std::unique_ptr<detail::Workers> workers_;  // settings_.threads of them, for the solver
   StepProfile profile_;
   StepWarnings warnings_;
   std::size_t solvedPoints_ = 0;
