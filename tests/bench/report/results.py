@@ -141,7 +141,9 @@ def machine(build_dir, root):
         pass
     facts["compiler"] = (_run([compiler, "--version"]).splitlines() or ["unknown"])[0]
     commit = _run(["git", "-C", root, "rev-parse", "--short", "HEAD"]).strip() or "unknown"
-    dirty = _run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no"]).strip()
+    # The report's own outputs, rewritten by this very run, do not make the code it measured dirty.
+    dirty = _run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no", "--", ".",
+                  ":!docs/benchmarks.md", ":!docs/images", ":!docs/benchmarks"]).strip()
     facts["commit"] = commit + (" with uncommitted changes" if dirty else "")
     facts["date"] = _run(["date", "-u", "+%Y-%m-%d %H:%M UTC"]).strip()
     return facts
