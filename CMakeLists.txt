@@ -24,6 +24,9 @@ add_library(tumble_options INTERFACE)
 target_compile_features(tumble_options INTERFACE cxx_std_20)
 target_compile_options(tumble_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -ffp-contract=off>)
+# Internal invariants (TUMBLE_ASSERT) are checked where the test suites are meant to find bugs.
+target_compile_definitions(tumble_options INTERFACE
+  $<$<OR:$<CONFIG:Debug>,$<BOOL:${TUMBLE_SANITIZE}>>:TUMBLE_CHECK_INVARIANTS>)
 if(TUMBLE_SANITIZE)
   target_compile_options(tumble_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

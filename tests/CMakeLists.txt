@@ -15,7 +15,9 @@ tumble_test_suite(tumble_unit_tests
   unit/bad_input_test.cpp
   unit/body_id_test.cpp
   unit/mass_limits_test.cpp
+  unit/invariant_test.cpp
 )
+target_link_libraries(tumble_unit_tests PRIVATE tumble_internal)
 
 tumble_test_suite(tumble_dynamics_tests
   dynamics/forces_test.cpp

@@ -12,6 +12,7 @@
 #include "separation_bound.h"
 #include "tumble/collision/ray_cast.h"
 #include "tumble/error.h"
+#include "tumble/internal/assert.h"
 #include "tumble/internal/validation.h"
 
 namespace tumble::collision {
@@ -162,6 +163,8 @@ void CollisionWorld::update() {
   std::size_t old = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
+    // The merge walks here and below rely on the broadphase's order.
+    TUMBLE_ASSERT(i == 0 || std::pair{impl.rawPairs[i - 1].a, impl.rawPairs[i - 1].b} < std::pair{pair.a, pair.b});
     while (old < m_manifolds.size() &&
            std::pair{m_manifolds[old].a, m_manifolds[old].b} < std::pair{pair.a, pair.b}) {
       ++old;
@@ -203,6 +206,7 @@ void CollisionWorld::update() {
     if (outcome == PairOutcome::Separated) ++m_cacheStats.separated;
     if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++m_cacheStats.narrowphase;
     if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
+    TUMBLE_ASSERT(fresh[i].pointCount <= kMaxManifoldPoints);
     if (kept != i) fresh[kept] = fresh[i];
     reused.push_back(outcome == PairOutcome::Reused);
     ++kept;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "tumble/integrators.h"
+#include "tumble/internal/assert.h"
 
 namespace tumble::detail {
 namespace {
@@ -152,6 +153,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   chosen_.clear();
   for (std::size_t i = 0; i < manifolds.size(); ++i) {
     const collision::Manifold& m = manifolds[i];
+    // A manifold's owners are live bodies: the world drops a body's manifolds with it.
+    TUMBLE_ASSERT(bodies[static_cast<std::size_t>(m.ownerA >> 32)] && bodies[static_cast<std::size_t>(m.ownerB >> 32)]);
+    TUMBLE_ASSERT(m.pointCount <= collision::kMaxManifoldPoints);
     const Body& a = *bodies[static_cast<std::size_t>(m.ownerA >> 32)];
     const Body& b = *bodies[static_cast<std::size_t>(m.ownerB >> 32)];
     // Sleeping islands never touch awake ones (World wakes them first), so skipping them leaves
