@@ -53,6 +53,13 @@ double effectiveMass(const Body& a, const Body& b, const Vec3& leverA, const Vec
   return k > 0.0 ? 1.0 / k : 0.0;
 }
 
+// The same mass from a row already made, whose angular parts hold the inertia products.
+double rowMass(const Body& a, const Body& b, const ImpulseSolver::Row& row) {
+  const double k = a.inverseMass() + b.inverseMass() + row.crossA.dot(row.angularA) +
+                   row.crossB.dot(row.angularB);
+  return k > 0.0 ? 1.0 / k : 0.0;
+}
+
 Vec3 relativeVelocity(const Body& a, const Body& b, const Vec3& leverA, const Vec3& leverB) {
   return b.linearVelocity() + b.angularVelocity().cross(leverB) - a.linearVelocity() -
          a.angularVelocity().cross(leverA);
@@ -216,23 +223,26 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   };
   c.slotA = static_cast<std::uint32_t>(m.ownerA >> 32);
   c.slotB = static_cast<std::uint32_t>(m.ownerB >> 32);
+  const bool softStep = settings_.contactSolver == ContactSolver::SoftStep;
   for (std::size_t i = 0; i < m.pointCount; ++i) {
     const collision::ContactPoint& cp = m.points[i];
     Point& p = c.points[i];
     p.leverA = a->orientation() * cp.localA;
     p.leverB = b->orientation() * cp.localB;
     p.separation = -cp.depth;
-    p.normalMass = effectiveMass(*a, *b, p.leverA, p.leverB, c.normal);
+    const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
+    for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
+    p.normalMass = rowMass(*a, *b, p.rows[0]);
     p.normalImpulse = cp.normalImpulse;
     p.softness = springFor(p.normalMass, p.normalImpulse);
     p.tangentImpulse[0] = cp.tangentImpulse[0];
     p.tangentImpulse[1] = cp.tangentImpulse[1];
-    const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
-    for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
     p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
-    p.approachSpeed = impactSpeed(c.normalGravity,
-                                  relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
-                                  -cp.depth);
+    // Only the sequential impulse variant reads it: the soft step resolves impacts itself.
+    p.approachSpeed = softStep ? 0.0
+                               : impactSpeed(c.normalGravity,
+                                             relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
+                                             -cp.depth);
   }
   c.centreLeverA.setZero();
   c.centreLeverB.setZero();
@@ -244,8 +254,8 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     c.centreSeparation += c.points[i].separation / double(c.pointCount);
     load += c.points[i].normalImpulse;
   }
-  c.centreMass = effectiveMass(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
   c.centreRow = makeRow(*a, *b, c.centreLeverA, c.centreLeverB, c.normal);
+  c.centreMass = rowMass(*a, *b, c.centreRow);
   c.centreSoftness = springFor(c.centreMass, load);
 }
 
