@@ -47,9 +47,10 @@ struct WorldSettings {
   double sleepAngularSpeed = 0.1;     ///< rad/s, below which a body counts as resting
   double sleepTime = 0.5;             ///< s a whole island must rest before it sleeps
 
-  /// Threads the step may use: 1 runs it all on the calling thread, 0 uses every core, n at
-  /// most n (up to collision::kMaxThreads, 256). The states are the same, bit for bit, for any count, so it is how a
-  /// process runs the world, not part of it: scenes and snapshots do not store it.
+  /// Threads the step may use (for the narrowphase; the rest runs on the calling thread): 1
+  /// none beyond the caller, 0 every core, n at most n (up to collision::kMaxThreads, 256).
+  /// The states are the same, bit for bit, for any count, so it is how a process runs the
+  /// world, not part of it: scenes and snapshots do not store it.
   int threads = 0;
 };
 

@@ -1,8 +1,9 @@
 #pragma once
-// A fixed number of worker threads for loops whose iterations are independent, shared by the
-// collision and engine libraries. The caller's results must not depend on which thread ran an
-// iteration (each writes only its own slot), which is what keeps a world's state bit-identical
-// for any thread count. oneTBB stays behind this header.
+// A fixed number of worker threads for loops whose iterations are independent (the collision
+// stage's narrowphase pairs); the engine checks its thread count with the same function. The
+// caller's results must not depend on which thread ran an iteration (each writes only its own
+// slot), which is what keeps a world's state bit-identical for any thread count. oneTBB stays
+// behind this header.
 
 #include <cstddef>
 #include <functional>
