@@ -126,14 +126,15 @@ TEST_P(ModuleDeterminism, AnyThreadCountGivesTheSameStates) {
   Scene scene = loadBuiltinScene(GetParam());
   std::vector<double> bodies[3], contacts[3];
   std::uint64_t hashes[3] = {};
-  std::size_t mostPairs = 0;
+  std::size_t mostMisses = 0;  // pairs in a step that the cache could not answer
   const int threadCounts[3] = {1, 2, 4};
   for (int run = 0; run < 3; ++run) {
     scene.settings.threads = threadCounts[run];
     std::unique_ptr<World> world = buildWorld(scene);
     for (int i = 0; i < stepsFor(scene); ++i) {
       world->step(scene.dt);
-      mostPairs = std::max(mostPairs, world->collisionWorld().candidatePairs().size());
+      const collision::PairCacheStats& cache = world->collisionWorld().pairCacheStats();
+      mostMisses = std::max(mostMisses, cache.narrowphase + cache.separated);
     }
     bodies[run] = motionState(*world);
     contacts[run] = contactState(*world);
@@ -145,10 +146,11 @@ TEST_P(ModuleDeterminism, AnyThreadCountGivesTheSameStates) {
     // Everything else a snapshot holds too: sleep state, event lists, the solver's sweep count.
     EXPECT_EQ(hashes[0], hashes[run]) << threadCounts[run] << " threads";
   }
-  // The pyramid and the pile give the threads several tasks' worth of pairs (32 a task), so the
-  // work is really split; the small scenes check that a few pairs stay on the calling thread.
+  // The threads share out the pairs the cache cannot answer, 16 a task: the pyramid's first
+  // steps and the pile give them several tasks' worth, so the work is really split; the small
+  // scenes check that a few pairs stay on the calling thread.
   if (std::string(GetParam()) == "pyramid" || std::string(GetParam()) == "pile") {
-    EXPECT_GT(mostPairs, 128u);
+    EXPECT_GT(mostMisses, 64u);
   }
 }
 
