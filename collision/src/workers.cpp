@@ -33,7 +33,7 @@ Workers::~Workers() = default;
 
 void Workers::setThreads(int threads) {
   requireThreadCount(threads);
-  if (threads == threads_ && (arena_ || threads == 1)) return;
+  if (threads == threads_) return;  // an arena exists exactly when threads_ is not 1
   threads_ = threads;
   arena_.reset();
   if (threads != 1) arena_ = std::make_unique<Arena>(threads);

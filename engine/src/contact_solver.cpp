@@ -154,12 +154,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   pushable_.clear();
   points_ = 0;
   anyRestitution_ = false;
-  // Which manifolds are solved, then their constraints, each from its manifold and two bodies
-  // alone, then what they share gathered in order. (Built on two threads the constraints took
-  // as long as on one: the second thread's gain was lost again in the next step's collide.)
-  chosen_.clear();
-  for (std::size_t i = 0; i < manifolds.size(); ++i) {
-    const collision::Manifold& m = manifolds[i];
+  constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
+  const Split split{splitContact, splitStatic};
+  for (collision::Manifold& m : manifolds) {
     // A manifold's owners are live bodies: the world drops a body's manifolds with it.
     TUMBLE_ASSERT(bodies[static_cast<std::size_t>(m.ownerA >> 32)] && bodies[static_cast<std::size_t>(m.ownerB >> 32)]);
     TUMBLE_ASSERT(m.pointCount <= collision::kMaxManifoldPoints);
@@ -169,11 +166,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     // nothing unsolved.
     const bool simulatedA = a.isDynamic() && !a.isAsleep();
     const bool simulatedB = b.isDynamic() && !b.isAsleep();
-    if (simulatedA || simulatedB) chosen_.push_back(i);
+    if (simulatedA || simulatedB) buildConstraint(m, h, split, constraints_.emplace_back());
   }
-  constraints_.resize(chosen_.size());
-  const Split split{splitContact, splitStatic};
-  for (std::size_t k = 0; k < chosen_.size(); ++k) buildConstraint(manifolds[chosen_[k]], h, split, constraints_[k]);
+  // What the constraints share: each body's reach and pose at prepare, the push list.
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
     const Constraint& c = constraints_[k];
     for (std::size_t i = 0; i < c.pointCount; ++i) {

@@ -172,7 +172,6 @@ private:
   static bool mayPush(const Constraint& c, double dt);
 
   std::vector<Constraint> constraints_;
-  std::vector<std::size_t> chosen_;  // the manifolds that have a constraint, in order
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot

@@ -566,6 +566,8 @@ void SnapshotCodec::encode(const World& world, ByteWriter& out) {
 
 void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   WorldSettings settings = readSettings(in);
+  // The thread count is how this process runs the world, not part of its state (any count
+  // gives the same states), so the world keeps its own.
   settings.threads = world.settings_.threads;
   checked(in, [&] { validate(settings); });
   in.section("world");
@@ -677,11 +679,7 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   solver->setPasses(solverPasses);
   in.section("");
   checked(in, [&] { world.collision_.importState(collision); });
-  // The thread count is how this process runs the world, not part of its state (any count
-  // gives the same states), so the world keeps its own.
-  const int threads = world.settings_.threads;
   world.settings_ = settings;
-  world.settings_.threads = threads;
   world.slots_ = std::move(slots);
   world.freeSlots_ = std::move(freeSlots);
   world.liveBodies_ = live;
