@@ -13,6 +13,7 @@
 #include "tumble/collision/ray_cast.h"
 #include "tumble/error.h"
 #include "tumble/internal/assert.h"
+#include "tumble/internal/capacity.h"
 #include "tumble/internal/validation.h"
 
 namespace tumble::collision {
@@ -156,6 +157,7 @@ void CollisionWorld::update() {
   std::vector<PairOutcome>& outcomes = impl.pairOutcomes;
   std::vector<std::size_t>& misses = impl.cacheMisses;
   const std::size_t pairCount = impl.rawPairs.size();
+  ::tumble::detail::reserveGrowing(fresh, pairCount);
   fresh.resize(pairCount);
   outcomes.resize(pairCount);
   misses.clear();

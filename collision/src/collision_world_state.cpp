@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "collision_world_impl.h"
+#include "tumble/internal/capacity.h"
 
 namespace tumble::collision {
 namespace {
@@ -119,6 +120,7 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
 
 void CollisionWorld::saveContactState(ContactState& out) const {
   out.settings = m_settings;
+  ::tumble::detail::reserveGrowing(out.manifolds, m_manifolds.size());
   out.manifolds.assign(m_manifolds.begin(), m_manifolds.end());
   out.candidates.assign(m_candidates.begin(), m_candidates.end());
   out.beginEvents.assign(m_begin.begin(), m_begin.end());

@@ -8,6 +8,7 @@
 
 #include "tumble/integrators.h"
 #include "tumble/internal/assert.h"
+#include "tumble/internal/capacity.h"
 
 namespace tumble::detail {
 namespace {
@@ -154,7 +155,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   pushable_.clear();
   points_ = 0;
   anyRestitution_ = false;
-  constraints_.reserve(manifolds.size());  // a constraint is large: growing by copies is dear
+  detail::reserveGrowing(constraints_, manifolds.size());  // a constraint is large: no copies
   const Split split{splitContact, splitStatic};
   for (collision::Manifold& m : manifolds) {
     // A manifold's owners are live bodies: the world drops a body's manifolds with it.
