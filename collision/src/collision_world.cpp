@@ -117,6 +117,16 @@ void CollisionWorld::remove(ColliderId id) {
   m_impl->colliders.erase(id);
 }
 
+void CollisionWorld::setSpeculativeMotion(ColliderId id, const Vec3& travel, double turn) {
+  Collider& c = m_impl->find(id, "collider");
+  detail::requireFinite(travel, "travel");
+  detail::requireFinite(turn, "turn");
+  detail::requireNonNegative(turn, "turn");
+  c.travel = travel;
+  c.turn = turn;
+  m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+}
+
 void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
   Collider& c = m_impl->find(id, "collider");
   const Pose body = detail::checkedPose(bodyPose, "body_pose");
@@ -161,7 +171,7 @@ void CollisionWorld::update() {
   fresh.resize(pairCount);
   outcomes.resize(pairCount);
   misses.clear();
-  const double margin = m_settings.speculativeMargin;
+  const double base = m_settings.speculativeMargin;
   std::size_t old = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
@@ -173,6 +183,7 @@ void CollisionWorld::update() {
     }
     const bool known = old < m_manifolds.size() && m_manifolds[old].a == pair.a && m_manifolds[old].b == pair.b;
     Manifold& out = fresh[i];
+    const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
     if (known && detail::refreshFromCache(m_manifolds[old], pair.colliderA->cache,
                                           pair.colliderB->cache, margin, out)) {
       // The slots past the points are left as a freshly built manifold leaves them, so that a
@@ -187,7 +198,8 @@ void CollisionWorld::update() {
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const std::size_t i = misses[k];
-      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[i]);
+      const detail::Broadphase::Pair& pair = impl.rawPairs[i];
+      outcomes[i] = buildPair(pair, detail::pairMargin(*pair.colliderA, *pair.colliderB, base), fresh[i]);
     }
   });
 

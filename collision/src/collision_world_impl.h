@@ -28,6 +28,13 @@ struct Collider {
   std::uint32_t mask = kAllGroups;
   FclShapePtr fcl;
   CacheGeometry cache;  ///< the pose again, in the form the pair cache reads
+  /// m: how far the collider may travel over the coming step (a straight displacement) and how
+  /// far its surface may move by turning, as the engine last declared them (setSpeculativeMotion).
+  Vec3 travel = Vec3::Zero();
+  double turn = 0.0;
+
+  /// m: how far any point of the collider may move over the coming step.
+  double reach() const { return travel.norm() + turn; }
 
   /// Sets the world pose and what follows from it.
   void place(const Pose& world) {
@@ -44,6 +51,19 @@ enum class PairOutcome : std::uint8_t {
   Apart,      ///< the narrowphase found no contact within the margin
   Built,      ///< the narrowphase built a manifold
 };
+
+/// A pair's speculative margin (m): the base margin's half plus how far the two colliders may
+/// close on each other over the step (their relative travel and both turns), rounded up to the
+/// ladder base * 1.25^k. Pairs that travel together (a falling pile) keep the base margin however
+/// fast they fall; a fast pair gets a margin that covers its own closing only. The ladder keeps a
+/// pair's margin the same from step to step while its motion changes a little, which the pair
+/// cache needs (a manifold is reused only under the margin it was built with).
+inline double pairMargin(const Collider& a, const Collider& b, double base) {
+  const double needed = 0.5 * base + (b.travel - a.travel).norm() + a.turn + b.turn;
+  double margin = base;
+  while (margin < needed) margin *= 1.25;
+  return margin;
+}
 
 inline void checkSettings(const CollisionSettings& s) {
   requireNonNegative(s.speculativeMargin, "settings.speculative_margin");
@@ -92,9 +112,11 @@ struct CollisionWorld::Impl {
     broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
   }
 
-  /// Each box grows by half the margin, so boxes overlap exactly when their gap is <= margin.
+  /// Each box grows by half the margin and by its collider's reach, so two boxes overlap exactly
+  /// when their gap is at most the margin plus both reaches, which bounds any pair's margin
+  /// (pairMargin) before it is rounded up.
   static Aabb broadphaseBox(const Collider& c, double margin) {
-    return c.aabb.inflated(0.5 * margin);
+    return c.aabb.inflated(0.5 * margin + c.reach());
   }
 };
 

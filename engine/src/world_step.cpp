@@ -177,13 +177,16 @@ void World::prepareContacts(double h) {
 }
 
 // Contacts must be found before the surfaces meet, or a fast body passes through a thin one in a
-// single step: the margin covers how far any point of any body can travel in this step.
+// single step: each collider declares how far it can travel in this step, and each pair's margin
+// covers how far its two bodies can close on each other (CollisionWorld::setSpeculativeMotion).
+// A margin shared by the whole world would follow its fastest body: a pile being poured would
+// then give every pair of falling neighbours a margin of a whole step's fall, and build thousands
+// of manifolds between bodies that fall together and never meet.
 void World::reachSpeculativeMargin(double dt) {
-  // Capped: past it (95 m/s at 60 Hz) the margin would pull every pair of a scene into the
+  // Capped: past it (95 m/s at 60 Hz) a body's margin would pull every pair around it into the
   // narrowphase, and a body that fast needs continuous collision instead. Such bodies are
   // counted, so that a missed contact is reported rather than silent.
   const double coveredSpeed = (kMaxSpeculativeMargin - kBaseSpeculativeMargin) / (1.25 * dt);
-  double fastest = 0.0;
   std::size_t fastBodies = 0;
   for (std::uint32_t i = 0; i < slots_.size(); ++i) {
     const Slot& slot = slots_[i];
@@ -199,16 +202,18 @@ void World::reachSpeculativeMargin(double dt) {
         warnings_.fastestBody = BodyId{i, slot.generation};
       }
     }
-    fastest = std::max(fastest, speed);
+    // A quarter over the speed at the step's start, for what the step's forces add. A body whose
+    // velocity is no longer finite moves nowhere here: checkFinite refuses the step and names it.
+    if (!std::isfinite(speed)) {
+      collision_.setSpeculativeMotion(b.collider_, Vec3::Zero(), 0.0);
+      continue;
+    }
+    const double share = 1.25 * dt * (speed > coveredSpeed ? coveredSpeed / speed : 1.0);
+    collision_.setSpeculativeMotion(b.collider_, share * b.linearVelocity_,
+                                    share * b.angularVelocity_.norm() * reach);
   }
   // A step taken in pieces counts a body once, not once a piece.
   warnings_.fastBodies = std::max(warnings_.fastBodies, fastBodies);
-  collision::CollisionSettings settings = collision_.settings();
-  const double wanted = std::min(1.25 * fastest * dt + kBaseSpeculativeMargin, kMaxSpeculativeMargin);
-  if (std::abs(wanted - settings.speculativeMargin) > 0.25 * settings.speculativeMargin) {
-    settings.speculativeMargin = wanted;
-    collision_.setSettings(settings);
-  }
 }
 
 

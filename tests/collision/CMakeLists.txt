@@ -8,6 +8,7 @@ add_executable(tumble_collision_tests
   persistence_test.cpp
   public_headers_test.cpp
   ray_cast_test.cpp
+  speculative_motion_test.cpp
 )
 target_link_libraries(tumble_collision_tests PRIVATE tumble::collision tumble_options GTest::gtest_main)
 target_include_directories(tumble_collision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -155,5 +155,30 @@ TEST(WorldCollision, ContactEventsNameTheBodiesAndCarryTheImpulse) {
   EXPECT_TRUE(world.contactEvents(World::ContactEventKind::Persist).empty());
 }
 
+// Each pair's speculative margin covers how far its own two bodies can close in the step: bodies
+// falling side by side have none to cover, however fast, while a body falling onto a resting one
+// is caught a step ahead.
+TEST(WorldCollision, BodiesFallingTogetherGetNoSpeculativeContactButAFallOntoABodyDoes) {
+  for (const Vec3& velocity : {Vec3(0, -12, 0), Vec3(8, -6, 3)}) {
+    World world;
+    BodyDef sphere = cubeAt(Vec3::Zero());
+    sphere.shape = collision::Sphere{0.5};
+    sphere.linearVelocity = velocity;
+    for (int i = 0; i < 3; ++i) {
+      sphere.position = Vec3(1.1 * i, 10.0, 0.0);  // 10 cm gaps, far beyond the base 2 cm
+      world.createBody(sphere);
+    }
+    world.step(1.0 / 60.0);
+    EXPECT_TRUE(world.contacts().empty()) << world.contacts().size() << " speculative manifolds";
+
+    // A fourth, at rest 15 cm below the first: the fall closes the gap within the next step.
+    sphere.linearVelocity = Vec3::Zero();
+    sphere.position = world.body(world.bodyIds()[0]).position() - Vec3(0.0, 1.15, 0.0);
+    world.createBody(sphere);
+    world.step(1.0 / 60.0);
+    EXPECT_EQ(world.contacts().size(), 1u) << "the falling sphere meets the resting one";
+  }
+}
+
 }  // namespace
 }  // namespace tumble

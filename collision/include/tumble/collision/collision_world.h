@@ -107,6 +107,13 @@ public:
 
   /// The collider's world pose becomes bodyPose * localPose. Throws on a non-finite pose.
   void setBodyPose(ColliderId id, const Pose& bodyPose);
+  /// How far the collider may move over the coming step, for the speculative margin: `travel`
+  /// (m, world) its displacement, `turn` (m) how far its surface may move by rotation. A pair's
+  /// margin then covers how far its two colliders may close on each other, on top of the base
+  /// margin of the settings, so that contacts are found before the surfaces meet; colliders that
+  /// move together keep the base margin. Kept until set again; zero for a new or imported
+  /// collider. Throws tumble::Error naming the field on a non-finite value or a negative turn.
+  void setSpeculativeMotion(ColliderId id, const Vec3& travel, double turn);
   /// The collider's world AABB (not inflated by the margin).
   Aabb worldAabb(ColliderId id) const;
 
