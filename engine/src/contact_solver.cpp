@@ -153,9 +153,14 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   movingSlots_.clear();
   constraints_.clear();
   pushable_.clear();
-  points_ = 0;
+  pointCount_ = 0;
   anyRestitution_ = false;
   detail::reserveGrowing(constraints_, manifolds.size());  // a constraint is large: no copies
+  // Sized once, before any constraint points into it.
+  std::size_t pointRoom = 0;
+  for (const collision::Manifold& m : manifolds) pointRoom += m.pointCount;
+  points_.resize(pointRoom);
+  std::size_t pointsUsed = 0;
   const Split split{splitContact, splitStatic};
   for (collision::Manifold& m : manifolds) {
     // A manifold's owners are live bodies: the world drops a body's manifolds with it.
@@ -167,7 +172,10 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     // nothing unsolved.
     const bool simulatedA = a.isDynamic() && !a.isAsleep();
     const bool simulatedB = b.isDynamic() && !b.isAsleep();
-    if (simulatedA || simulatedB) buildConstraint(m, h, split, constraints_.emplace_back());
+    if (simulatedA || simulatedB) {
+      buildConstraint(m, h, split, points_.data() + pointsUsed, constraints_.emplace_back());
+      pointsUsed += m.pointCount;
+    }
   }
   // What the constraints share: each body's reach and pose at prepare, the push list.
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
@@ -182,14 +190,14 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
       starts_[slot] = {body.position(), body.orientation(), true};
       movingSlots_.push_back(slot);
     }
-    points_ += c.pointCount;
+    pointCount_ += c.pointCount;
     if (mayPush(c, h * settings.substeps)) pushable_.push_back(k);
     anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
   }
 }
 
 void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Split& split,
-                                    Constraint& c) const {
+                                    Point* points, Constraint& c) const {
   Body* a = bodies_[static_cast<std::size_t>(m.ownerA >> 32)];
   Body* b = bodies_[static_cast<std::size_t>(m.ownerB >> 32)];
   c.manifold = &m;
@@ -208,6 +216,7 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
   c.spinImpulse = 0.0;
   c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
+  c.points = points;
   c.pointCount = m.pointCount;
   const bool betweenMovingBodies = a->isDynamic() && b->isDynamic();
   c.softness = betweenMovingBodies ? &contactSoftness_ : &staticSoftness_;
@@ -382,7 +391,7 @@ void ImpulseSolver::resolveImpacts(double h) {
   // A row of n balls needs n passes at most.
   if (!anyRestitution_) return;  // every pass would skip every constraint
   measureMotion();
-  const int maxPasses = 2 * static_cast<int>(std::min<std::size_t>(points_, 64)) + 2;
+  const int maxPasses = 2 * static_cast<int>(std::min<std::size_t>(pointCount_, 64)) + 2;
   for (int pass = 0; pass < maxPasses; ++pass) {
     bool anyImpact = false;
     const std::size_t count = constraints_.size();

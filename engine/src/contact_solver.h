@@ -59,7 +59,7 @@ public:
   void applyPush(double h);
   /// Writes the impulses back into the manifolds, and moves the sweep order on for the next step.
   void storeImpulses();
-  std::size_t pointCount() const { return points_; }
+  std::size_t pointCount() const { return pointCount_; }
   /// Sweeps run so far: their count orders the next sweep, so it is part of the world's state.
   std::uint64_t passes() const { return pass_; }
   void setPasses(std::uint64_t passes) { pass_ = passes; }
@@ -91,7 +91,9 @@ private:
     double rollingResistance, spinningFriction;  // m, lever arms of the normal load
     double spinMass, rollingMass[2];             // kg m^2, effective inertia about n, t1, t2
     double spinImpulse, rollingImpulse[2];       // N m s, accumulated this step
-    std::array<Point, collision::kMaxManifoldPoints> points;
+    // Into points_, which holds every constraint's points end to end: a constraint of one point
+    // (a sphere's) costs one point's room, and a pass reads the points as one stream.
+    Point* points;
     std::size_t pointCount;
     const Softness* softness;
     // m: overlaps deeper than this are pushed out by the split impulse (see splitDepth()).
@@ -112,8 +114,10 @@ private:
   struct Split {
     double contact, immovable;
   };
-  /// One manifold's constraint, from the manifold and its bodies alone.
-  void buildConstraint(collision::Manifold& m, double h, const Split& split, Constraint& c) const;
+  /// One manifold's constraint, from the manifold and its bodies alone, its points written from
+  /// `points` on.
+  void buildConstraint(collision::Manifold& m, double h, const Split& split, Point* points,
+                       Constraint& c) const;
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
   /// Velocity along `direction` of B relative to A at the row's point, and an impulse along it.
   static double rowVelocity(const Constraint& c, const Vec3& direction, const Row& row);
@@ -172,6 +176,7 @@ private:
   static bool mayPush(const Constraint& c, double dt);
 
   std::vector<Constraint> constraints_;
+  std::vector<Point> points_;  // the constraints' points, each constraint's together, in order
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
   std::vector<Push> push_;         // by slot
@@ -190,7 +195,7 @@ private:
   std::vector<std::uint32_t> movingSlots_;  // the slots with a known start, in first-use order
   bool anyRestitution_ = false;           // whether any constraint can bounce
   bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
-  std::size_t points_ = 0;
+  std::size_t pointCount_ = 0;
   std::uint64_t pass_ = 0;
   std::uint64_t passAtPrepare_ = 0;
   WorldSettings settings_;
