@@ -1,3 +1,5 @@
+add_subdirectory(catalog)
+
 add_executable(tumble
   tumble_cli.cpp
   csv_recorder.cpp
@@ -6,10 +8,10 @@ add_executable(tumble
   progress_bar.cpp
   run_command.cpp
   run_options.cpp
-  scene_catalog.cpp
+  scene_files.cpp
   terminal_text.cpp
 )
-target_link_libraries(tumble PRIVATE tumble::engine tumble_options)
+target_link_libraries(tumble PRIVATE tumble::engine tumble_scene_catalog tumble_options)
 # Built-in scenes are read from the source tree, so an edited .json runs without a rebuild.
 target_compile_definitions(tumble PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
@@ -91,8 +93,9 @@ add_executable(tumble-viewer
   viewer/viewer_app.cpp
   viewer/viewer_options.cpp
   command_args.cpp
-  scene_catalog.cpp
+  scene_files.cpp
   terminal_text.cpp
 )
-target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_options)
+target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_scene_catalog
+  tumble_options)
 target_compile_definitions(tumble-viewer PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

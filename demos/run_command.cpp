@@ -10,7 +10,7 @@
 #include "csv_recorder.h"
 #include "output_files.h"
 #include "progress_bar.h"
-#include "scene_catalog.h"
+#include "scene_files.h"
 #include "terminal_text.h"
 #include "tumble/scene.h"
 #include "viewer/snapshot.h"

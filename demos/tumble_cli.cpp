@@ -4,6 +4,7 @@
 //                    [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]
 //                    [--threads N]
 //   tumble list
+//   tumble export-scenes DIR
 //
 // Exit status: 0 done, 1 the run failed part-way (a step the world refused, a CSV write error),
 // 2 bad arguments, a bad scene file or an output file that cannot be written.
@@ -20,7 +21,6 @@
 #include "run_options.h"
 #include "scene_catalog.h"
 #include "terminal_text.h"
-#include "tumble/scene.h"
 
 namespace {
 
@@ -31,23 +31,25 @@ constexpr const char* kUsage =
     "                  [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]\n"
     "                  [--threads N] [--png FILE]\n"
     "       tumble list\n"
+    "       tumble export-scenes DIR   (writes every built-in scene to DIR/NAME.json)\n"
     "SCENE is a built-in scene's name (see tumble list) or a path to a .json scene file.\n"
     "integrators: tutorial, implicit_gyroscopic, symplectic2, symplectic4\n"
     "solvers: sequential_impulse, soft_step\n";
 
 int listScenes() {
-  int status = 0;
-  for (const auto& file : tumble::demos::builtinSceneFiles()) {
-    try {
-      const tumble::Scene scene = tumble::loadScene(file);
-      std::printf("%-14s %s\n", printable(file.stem().string()).c_str(),
-                  printable(scene.description).c_str());
-    } catch (const tumble::Error& e) {
-      std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());
-      status = 1;
-    }
+  for (const tumble::catalog::SceneEntry& entry : tumble::catalog::scenes())
+    std::printf("%-14s %s\n", entry.name.c_str(), entry.description.c_str());
+  return 0;
+}
+
+int exportScenes(const std::vector<std::string>& args) {
+  if (args.size() != 2) {
+    std::fprintf(stderr, "tumble: export-scenes: takes one folder, e.g. tumble export-scenes demos/scenes\n");
+    return 2;
   }
-  return status;
+  for (const std::string& file : tumble::catalog::exportScenes(args[1]))
+    std::printf("wrote %s\n", printable(file).c_str());
+  return 0;
 }
 
 }  // namespace
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
       }
       return listScenes();
     }
+    if (args[0] == "export-scenes") return exportScenes(args);
     if (args[0] == "run") {
       const std::vector<std::string> rest(args.begin() + 1, args.end());
       return tumble::demos::runScene(tumble::demos::parseRunOptions(rest));

@@ -9,6 +9,11 @@ function(tumble_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The scene tests enumerate the demos' scene catalogue; a build without the demos still has it.
+if(NOT TARGET tumble_scene_catalog)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/demos/catalog ${PROJECT_BINARY_DIR}/demos/catalog)
+endif()
+
 tumble_test_suite(tumble_unit_tests
   unit/mass_properties_test.cpp
   unit/quaternion_test.cpp
@@ -39,6 +44,8 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/push_out_test.cpp
   dynamics/pile_rest_test.cpp
 )
+# dzhanibekov_test compares with the catalogue's RK4 reference for torque-free rotation.
+target_link_libraries(tumble_dynamics_tests PRIVATE tumble_scene_catalog)
 add_subdirectory(collision)
 add_subdirectory(scenes)
 # Benchmarks are programs run by hand (docs/benchmarks.md), never by ctest.

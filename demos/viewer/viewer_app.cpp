@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "../scene_catalog.h"
+#include "../scene_files.h"
 #include "debug_lines.h"
 #include "frame_capture.h"
 #include "gl.h"
@@ -19,6 +19,7 @@
 #include "picking.h"
 #include "png_writer.h"
 #include "renderer.h"
+#include "scene_catalog.h"
 #include "script_report.h"
 #include "tumble/scene.h"
 
@@ -209,7 +210,7 @@ void onScroll(GLFWwindow* window, double, double dy) {
 
 ViewerApp::ViewerApp(const ViewerOptions& options) : state_(std::make_unique<State>(options)) {
   State& s = *state_;
-  for (const auto& file : demos::builtinSceneFiles()) s.panel.sceneNames.push_back(file.stem().string());
+  for (const catalog::SceneEntry& entry : catalog::scenes()) s.panel.sceneNames.push_back(entry.name);
   const std::filesystem::path file = demos::resolveScene(options.scene);
   const auto found = std::find(s.panel.sceneNames.begin(), s.panel.sceneNames.end(), options.scene);
   s.panel.sceneIndex = found == s.panel.sceneNames.end() ? -1 : int(found - s.panel.sceneNames.begin());

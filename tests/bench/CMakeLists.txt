@@ -16,7 +16,7 @@ endif()
 # is left out with a message; the harness then runs the others.
 add_library(bench_common INTERFACE)
 target_include_directories(bench_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(bench_common INTERFACE Eigen3::Eigen tumble_options)
+target_link_libraries(bench_common INTERFACE Eigen3::Eigen tumble_scene_catalog tumble_options)
 
 set(TUMBLE_BENCH_PEERS "")
 foreach(peer bullet ode mujoco)
@@ -26,23 +26,27 @@ foreach(peer bullet ode mujoco)
   endif()
 endforeach()
 
-add_executable(tumble_bench
+# The adapters, the catalogue's scenes as specs, and one run of a scene: shared by the benchmark
+# and its smoke program.
+add_library(bench_harness STATIC
   common/adapters.cpp
   tumble/tumble_adapter.cpp
   tumble/tumble_presets.cpp
-  harness/body_builders.cpp
-  harness/stacking_scenes.cpp
-  harness/sphere_pile.cpp
-  harness/contact_scenes.cpp
-  harness/dzhanibekov_scene.cpp
-  harness/scene_registry.cpp
+  harness/bench_scene.cpp
   harness/run.cpp
-  harness/isolated.cpp
+  harness/isolated.cpp)
+target_include_directories(bench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness
+  ${CMAKE_CURRENT_SOURCE_DIR}/tumble)
+target_compile_definitions(bench_harness PRIVATE TUMBLE_BENCH_TUMBLE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bench_harness PUBLIC bench_common tumble::engine ${TUMBLE_BENCH_PEERS})
+
+add_executable(tumble_bench
   harness/csv_output.cpp
   harness/scaling.cpp
   harness/main.cpp)
-# tests/ for support/free_rotation_reference.h, the dzhanibekov scene's RK4 reference.
-target_include_directories(tumble_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/harness
-  ${CMAKE_CURRENT_SOURCE_DIR}/tumble ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(tumble_bench PRIVATE TUMBLE_BENCH_TUMBLE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tumble_bench PRIVATE bench_common tumble::engine ${TUMBLE_BENCH_PEERS})
+target_link_libraries(tumble_bench PRIVATE bench_harness)
+
+# Every adapter over the catalogue's analytic meters, against each scene's peer tolerance; run by
+# hand, not by ctest.
+add_executable(bench_smoke harness/smoke.cpp)
+target_link_libraries(bench_smoke PRIVATE bench_harness)

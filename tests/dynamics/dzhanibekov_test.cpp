@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "support/free_rotation_reference.h"
+#include "free_rotation_reference.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -92,24 +92,24 @@ Trajectory simulateSplitting(int order) {
   return simulateSplitting(order, defaultSplittingAxes(kInertia, order));
 }
 
-const std::vector<testing::RotationState>& reference() {
-  static const std::vector<testing::RotationState> trajectory = [] {
-    testing::RotationState start;
+const std::vector<catalog::RotationState>& reference() {
+  static const std::vector<catalog::RotationState> trajectory = [] {
+    catalog::RotationState start;
     start.bodyOmega = kSpin;  // the body starts aligned with the world
-    return testing::referenceTrajectory(start, kInertia, kSteps * kDt, kDt, 1e-4);
+    return catalog::referenceTrajectory(start, kInertia, kSteps * kDt, kDt, 1e-4);
   }();
   return trajectory;
 }
 
 // The long axis (body y) flips against the world y axis, along which L points.
 std::vector<double> flips(const std::vector<Quat>& orientations) {
-  return testing::flipTimes(orientations.size(), kDt, Vec3::UnitY(), Vec3::UnitY(),
+  return catalog::flipTimes(orientations.size(), kDt, Vec3::UnitY(), Vec3::UnitY(),
                             [&](std::size_t i) { return orientations[i]; });
 }
 
 std::vector<double> referenceFlips() {
   const auto& ref = reference();
-  return testing::flipTimes(ref.size(), kDt, Vec3::UnitY(), Vec3::UnitY(),
+  return catalog::flipTimes(ref.size(), kDt, Vec3::UnitY(), Vec3::UnitY(),
                             [&](std::size_t i) { return ref[i].orientation; });
 }
 
@@ -119,8 +119,8 @@ double degreesFromReferenceAt20s(const Trajectory& run) {
 }
 
 double periodError(const Trajectory& run) {
-  const double expected = testing::meanInterval(referenceFlips());
-  return std::abs(testing::meanInterval(flips(run.orientations)) - expected) / expected;
+  const double expected = catalog::meanInterval(referenceFlips());
+  return std::abs(catalog::meanInterval(flips(run.orientations)) - expected) / expected;
 }
 
 TEST(Dzhanibekov, ReferenceFlipsSeveralTimes) {

@@ -16,7 +16,7 @@ tumble_test_suite(tumble_module_tests
   stress_test.cpp
 )
 target_include_directories(tumble_module_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(tumble_module_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tumble_module_tests PRIVATE nlohmann_json::nlohmann_json tumble_scene_catalog)
 target_compile_definitions(tumble_module_tests PRIVATE
   TUMBLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/demos/scenes")
 

@@ -158,7 +158,7 @@ private:
 
 TEST(ModuleSceneFuzz, MutatedSceneFilesParseOrThrowSceneErrors) {
   std::vector<std::string> originals;
-  for (const char* name : kBuiltinScenes) originals.push_back(readFile(builtinSceneFile(name)));
+  for (const std::string& name : builtinSceneNames()) originals.push_back(readFile(builtinSceneFile(name)));
   for (const std::string& text : originals) ASSERT_EQ(checkSceneText(text), "") << "an unmodified scene";
 
   SceneMutator mutator(7);

@@ -10,6 +10,7 @@ tumble_test_suite(tumble_scene_tests
   cli_terminal_text_test.cpp
   ${PROJECT_SOURCE_DIR}/demos/terminal_text.cpp
 )
+target_link_libraries(tumble_scene_tests PRIVATE tumble_scene_catalog)
 target_include_directories(tumble_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
   ${PROJECT_SOURCE_DIR}/demos)
 target_compile_definitions(tumble_scene_tests PRIVATE

@@ -149,9 +149,20 @@ TEST(SceneCli, RunsAPathToAnyJsonFile) {
 TEST(SceneCli, ListsEveryBuiltinScene) {
   const Result result = runCli("list");
   ASSERT_EQ(result.status, 0) << result.err;
-  for (const char* name : testing::kBuiltinScenes) {
-    EXPECT_NE(result.out.find(std::string(name) + " "), std::string::npos) << name;
+  for (const std::string& name : testing::builtinSceneNames()) {
+    EXPECT_NE(result.out.find(name + " "), std::string::npos) << name;
   }
+}
+
+TEST(SceneCli, ExportScenesWritesTheCommittedFiles) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "exported_scenes";
+  std::filesystem::remove_all(dir);
+  const Result result = runCli("export-scenes '" + dir.string() + "'");
+  ASSERT_EQ(result.status, 0) << result.err;
+  for (const std::string& name : testing::builtinSceneNames()) {
+    EXPECT_EQ(readFile(dir / (name + ".json")), readFile(testing::builtinSceneFile(name))) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SceneCli, WithoutAScenePrintsUsage) {
@@ -200,6 +211,7 @@ TEST(SceneCli, BadArgumentsExitWithStatus2) {
       {"run /nonexistent.json", "no such file"},
       {"frobnicate", "unknown command"},
       {"list everything", "list: takes no arguments"},
+      {"export-scenes", "export-scenes: takes one folder"},
   };
   for (const auto& [arguments, fragment] : cases) {
     const Result result = runCli(arguments);

@@ -141,7 +141,7 @@ TEST(SceneRoundTrip, WritingIsStable) {
   EXPECT_EQ(toJson(parseScene(once, "once.json")), once);
 }
 
-class SceneRoundTripBuiltin : public ::testing::TestWithParam<const char*> {};
+class SceneRoundTripBuiltin : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SceneRoundTripBuiltin, ReadsBackToTheSameWorld) {
   const Scene loaded = testing::loadBuiltinScene(GetParam());
@@ -151,8 +151,8 @@ TEST_P(SceneRoundTripBuiltin, ReadsBackToTheSameWorld) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SceneRoundTrip, SceneRoundTripBuiltin,
-                         ::testing::ValuesIn(testing::kBuiltinScenes),
-                         [](const auto& info) { return std::string(info.param); });
+                         ::testing::ValuesIn(testing::builtinSceneNames()),
+                         [](const auto& info) { return info.param; });
 
 TEST(SceneRoundTrip, SaveAndLoadThroughAFile) {
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "scene_round_trip.json";

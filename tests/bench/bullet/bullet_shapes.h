@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "scene_spec.h"
+#include "bench_types.h"
 
 class btCollisionShape;
 class btCompoundShape;

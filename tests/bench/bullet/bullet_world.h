@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bullet_settings.h"
-#include "scene_spec.h"
+#include "bench_types.h"
 
 class btBroadphaseInterface;
 class btCollisionAlgorithmCreateFunc;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_spec.h"
+#include "bench_types.h"
 
 namespace bench {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_spec.h"
+#include "bench_types.h"
 
 namespace bench::mujoco {
 

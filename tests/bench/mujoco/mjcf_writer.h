@@ -6,7 +6,7 @@
 #include <string>
 
 #include "contact_materials.h"
-#include "scene_spec.h"
+#include "bench_types.h"
 
 namespace bench::mujoco {
 

@@ -261,7 +261,7 @@ class Report:
             else:
                 text += "; Bullet not measured"
             bullets.append(text + ".")
-        for scene in ("pyramid", "spherepile"):
+        for scene in ("pyramid20", "spherepile"):
             t = self.one(scene, "tumble", "default", SWEEP_RATE)
             b = self.one(scene, "bullet", "default", SWEEP_RATE)
             if t is None:
@@ -505,7 +505,15 @@ class Report:
         self.out()
         self.out("The harness alone: `tumble_bench [--engines tumble,bullet,...] [--scenes a,b] "
                  "[--dts 30,60,120,240] [--quick] [--scaling] [--no-scenes] [--csv FILE]`; it "
-                 "writes FILE, FILE-scaling.csv and FILE-info.csv.")
+                 "writes FILE, FILE-scaling.csv and FILE-info.csv. Its scenes are the scene "
+                 "catalogue's entries that have a meter and that peers can run (`demos/catalog/`, "
+                 "docs/scenes.md#built-in-scenes): a new entry is benchmarked without a change "
+                 "here. `bench_smoke [--engines a,b] [--scenes a,b]` runs every engine's `default` "
+                 "and `accurate` presets over each of those scenes for its quick duration at 1/60 s "
+                 "and prints the error beside the scene's peer tolerance (`SceneEntry::"
+                 "peerTolerance`), exiting 1 when any run is outside it; `bench_bullet_smoke`, "
+                 "`bench_ode_smoke` and `bench_mujoco_smoke` check what is particular to one "
+                 "adapter (shape margins, conventions, the peer's limits).")
         self.out()
         self.out("`tests/bench/report/test_report.py` checks that a failed, exploded, timed-out, "
                  "crashed or skipped run reaches the page as its status, never as a number or "

@@ -7,7 +7,7 @@
 
 #include "tumble/math.h"
 
-namespace tumble::testing {
+namespace tumble::catalog {
 
 struct RotationState {
   Quat orientation = Quat::Identity();  // body to world
@@ -93,4 +93,4 @@ inline double rotationAngleBetween(const Quat& a, const Quat& b) {
   return a.angularDistance(b);
 }
 
-}  // namespace tumble::testing
+}  // namespace tumble::catalog

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace bench {
+namespace tumble::catalog {
 
 enum class ShapeKind { Sphere, Box, Cone };
 
@@ -67,4 +67,4 @@ struct BodyState {
   Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();  // world
 };
 
-}  // namespace bench
+}  // namespace tumble::catalog

@@ -4,16 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bench_scene.h"
-#include "body_builders.h"
+#include "free_rotation_reference.h"
 #include "meter_tools.h"
-#include "support/free_rotation_reference.h"
+#include "scene_builders.h"
+#include "scene_families.h"
 
-namespace bench {
+namespace tumble::catalog {
 namespace {
 
-const Eigen::Vector3d kHalfExtents(0.5, 1.0, 1.5);  // full sides 1 x 2 x 3 m
-const Eigen::Vector3d kSpin(0.01, 5.0, 0.01);       // rad/s, nearly about the intermediate axis
 
 // RK4's error falls as h^4: at h <= 1e-4 s it is below 1e-12 over these runs, far under any
 // engine's at the steps benchmarked.
@@ -23,18 +21,18 @@ constexpr double kReferenceStep = 1e-4;
 // plane normal to y, spaced half a flip period apart.
 template <typename OrientationAt>
 double halfFlipPeriod(std::size_t samples, double dt, OrientationAt orientationAt) {
-  return tumble::testing::meanInterval(tumble::testing::flipTimes(
+  return meanInterval(flipTimes(
       samples, dt, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), orientationAt));
 }
 
 class DzhanibekovMeter : public Meter {
 public:
   DzhanibekovMeter(BodySpec body, double dt, double duration) : body_(std::move(body)), dt_(dt) {
-    tumble::testing::RotationState start;
+    RotationState start;
     start.orientation = body_.orientation;
     start.bodyOmega = body_.orientation.conjugate() * body_.angularVelocity;
     const double h = dt / std::ceil(dt / kReferenceStep);
-    reference_ = tumble::testing::referenceTrajectory(start, body_.principalInertia, duration, dt, h);
+    reference_ = referenceTrajectory(start, body_.principalInertia, duration, dt, h);
   }
 
   void observe(double time, const std::vector<BodyState>& states) override {
@@ -75,7 +73,7 @@ public:
 private:
   BodySpec body_;
   double dt_;
-  std::vector<tumble::testing::RotationState> reference_;
+  std::vector<RotationState> reference_;
   std::vector<Eigen::Quaterniond> orientations_;
   Eigen::Vector3d l0_ = Eigen::Vector3d::UnitY();
   double e0_ = 1.0, energyDrift_ = 0.0, momentumDrift_ = 0.0, normDrift_ = 0.0,
@@ -84,21 +82,39 @@ private:
 
 }  // namespace
 
-BenchScene dzhanibekovScene() {
-  BenchScene scene;
-  scene.spec.name = "dzhanibekov";
-  scene.spec.gravity.setZero();
-  scene.spec.needs = {.contacts = false, .friction = false, .gyroscopic = true, .speculative = false};
-  BodySpec box = solidBox("box", kHalfExtents, 1.0, Eigen::Vector3d::Zero());
-  box.angularVelocity = kSpin;
-  scene.spec.bodies.push_back(box);
-  scene.spec.duration = 20.0;
-  scene.quickDuration = 5.0;
-  scene.answer = "box 1x2x3 m spun at (0.01, 5, 0.01) rad/s: E and L constant, orientation as RK4 at 1e-4 s";
-  scene.makeMeter = [box](double dt, double duration) {
-    return std::make_unique<DzhanibekovMeter>(box, dt, duration);
-  };
-  return scene;
+std::vector<SceneEntry> rotationScenes() {
+  std::vector<SceneEntry> entries;
+  entries.push_back({
+      .name = "dzhanibekov",
+      .description = "a 1 x 2 x 3 m box spun about its intermediate axis flips every few seconds",
+      .build =
+          [] {
+            Scene scene = emptyScene(60.0);
+            scene.settings.gravity = Vec3::Zero();
+            BodyDef box;
+            box.name = "box";
+            box.shape.emplace<collision::Box>(Vec3(0.5, 1.0, 1.5));
+            box.mass = 1.0;
+            box.angularVelocity = Vec3(0.01, 5.0, 0.01);  // nearly about the intermediate axis
+            scene.bodies.push_back(box);
+            return scene;
+          },
+      .quickDuration = 5.0,
+      .needs = {.contacts = false, .friction = false, .gyroscopic = true, .speculative = false},
+      .makeMeter = [](const SceneSpec& spec, double dt,
+                      double duration) {
+        return std::make_unique<DzhanibekovMeter>(spec.bodies.at(0), dt, duration);
+      },
+      .answer = "box 1x2x3 m spun at (0.01, 5, 0.01) rad/s: E and L constant, orientation as RK4 "
+                "at 1e-4 s",
+      // Tumble's default integrator keeps this spin on the RK4 reference to rounding over the
+      // quick run (3e-13 rad measured): a micro-radian leaves other compilers' and platforms'
+      // rounding a factor of a million, and is still far below an error one could see.
+      .tolerance = 1e-6,
+      // A tenth of a radian after 5 s: the flip comes when it should.
+      .peerTolerance = 0.1,
+  });
+  return entries;
 }
 
-}  // namespace bench
+}  // namespace tumble::catalog

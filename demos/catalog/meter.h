@@ -8,7 +8,7 @@
 
 #include "scene_spec.h"
 
-namespace bench {
+namespace tumble::catalog {
 
 struct Figure {
   std::string name;  // short, no commas, semicolons or '=': it goes into one CSV field
@@ -30,4 +30,4 @@ public:
   virtual Measurement result() const = 0;
 };
 
-}  // namespace bench
+}  // namespace tumble::catalog

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "bench_scene.h"
-#include "body_builders.h"
+#include "scene_builders.h"
+#include "scene_families.h"
 
-namespace bench {
+namespace tumble::catalog {
 namespace {
 
 constexpr double kRadius = 0.2;       // m
@@ -54,7 +54,7 @@ public:
     int escapes = 0;
     double fastest = 0.0;
     for (std::size_t i = static_cast<std::size_t>(first_); i < last_.size(); ++i) {
-      const Eigen::Vector3d& p = last_[i].position;
+      const Vec3& p = last_[i].position;
       const double reach = halfWidth_ + 2.0 * kWallHalfThickness + kRadius;
       if (std::abs(p.x()) > reach || std::abs(p.z()) > reach || p.y() < -kRadius) ++escapes;
       fastest = std::max(fastest, last_[i].linearVelocity.norm());
@@ -68,7 +68,7 @@ public:
 private:
   double deepestPenetration(const std::vector<BodyState>& states) {
     const double cell = 2.0 * kRadius;
-    auto key = [cell](const Eigen::Vector3d& p, int dx, int dy, int dz) {
+    auto key = [cell](const Vec3& p, int dx, int dy, int dz) {
       const auto ix = static_cast<std::int64_t>(std::floor(p.x() / cell)) + dx;
       const auto iy = static_cast<std::int64_t>(std::floor(p.y() / cell)) + dy;
       const auto iz = static_cast<std::int64_t>(std::floor(p.z() / cell)) + dz;
@@ -77,14 +77,14 @@ private:
     grid_.clear();
     double deepest = 0.0;
     for (std::size_t i = static_cast<std::size_t>(first_); i < states.size(); ++i) {
-      const Eigen::Vector3d& p = states[i].position;
+      const Vec3& p = states[i].position;
       // Against the floor (top face y = 0) and the four inner wall faces.
       deepest = std::max({deepest, kRadius - p.y(), std::abs(p.x()) + kRadius - halfWidth_,
                           std::abs(p.z()) + kRadius - halfWidth_});
       grid_.emplace(key(p, 0, 0, 0), i);
     }
     for (std::size_t i = static_cast<std::size_t>(first_); i < states.size(); ++i) {
-      const Eigen::Vector3d& p = states[i].position;
+      const Vec3& p = states[i].position;
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz) {
@@ -109,53 +109,61 @@ private:
 
 // `count` spheres in layers `spacing` apart, the lowest centred `firstHeight` above the floor,
 // nudged sideways by up to `nudge`, in an open box that fits the grid.
-SceneSpec pile(int count, double spacing, double firstHeight, double nudge) {
-  SceneSpec spec;
-  spec.name = "spherepile";
+Scene pile(int count, double spacing, double firstHeight, double nudge) {
+  Scene scene = emptyScene(3.0);
   const int side = gridSide(count);
   const double half = innerHalfWidth(side, spacing);
-  spec.bodies.push_back(groundSlab());
+  scene.bodies.push_back(floorBody("ground"));
   const double wallY = 0.5 * kWallHeight;
   const double wallX = half + kWallHalfThickness;
-  const Eigen::Vector3d sideWall(kWallHalfThickness, wallY, wallX + kWallHalfThickness);
-  const Eigen::Vector3d endWall(half, wallY, kWallHalfThickness);
-  spec.bodies.push_back(staticBox("wall-left", sideWall, Eigen::Vector3d(-wallX, wallY, 0.0)));
-  spec.bodies.push_back(staticBox("wall-right", sideWall, Eigen::Vector3d(wallX, wallY, 0.0)));
-  spec.bodies.push_back(staticBox("wall-back", endWall, Eigen::Vector3d(0.0, wallY, -wallX)));
-  spec.bodies.push_back(staticBox("wall-front", endWall, Eigen::Vector3d(0.0, wallY, wallX)));
+  const Vec3 sideWall(kWallHalfThickness, wallY, wallX + kWallHalfThickness);
+  const Vec3 endWall(half, wallY, kWallHalfThickness);
+  scene.bodies.push_back(staticBox("wall-left", sideWall, Vec3(-wallX, wallY, 0.0)));
+  scene.bodies.push_back(staticBox("wall-right", sideWall, Vec3(wallX, wallY, 0.0)));
+  scene.bodies.push_back(staticBox("wall-back", endWall, Vec3(0.0, wallY, -wallX)));
+  scene.bodies.push_back(staticBox("wall-front", endWall, Vec3(0.0, wallY, wallX)));
   std::uint32_t seed = 12345u;
   const double corner = -0.5 * spacing * (side - 1);
   for (int n = 0; n < count; ++n) {
     const int layer = n / (side * side), row = (n / side) % side, column = n % side;
-    const Eigen::Vector3d position(corner + column * spacing + jitter(seed, nudge),
-                                   firstHeight + layer * spacing,
-                                   corner + row * spacing + jitter(seed, nudge));
-    spec.bodies.push_back(solidSphere("sphere-" + std::to_string(n), kRadius, 1.0, position));
+    const Vec3 position(corner + column * spacing + jitter(seed, nudge),
+                        firstHeight + layer * spacing,
+                        corner + row * spacing + jitter(seed, nudge));
+    scene.bodies.push_back(solidSphere("sphere-" + std::to_string(n), kRadius, 1.0, position));
   }
-  spec.duration = 3.0;
-  return spec;
+  return scene;
 }
+
+constexpr int kPileCount = 1000;
 
 }  // namespace
 
-SceneSpec spherePile(int count) { return pile(count, kSpacing, 0.5, 0.05); }
+Scene spherePile(int count) { return pile(count, kSpacing, 0.5, 0.05); }
 
-SceneSpec restingSpherePile(int count) {
+Scene restingSpherePile(int count) {
   // 5 mm gaps between layers: every sphere touches within the first steps.
   return pile(count, 2.0 * kRadius + 0.005, kRadius + 0.0025, 0.002);
 }
 
-BenchScene spherePileScene() {
-  constexpr int kCount = 1000;
-  BenchScene scene;
-  scene.spec = spherePile(kCount);
-  scene.quickDuration = 1.5;
-  scene.answer = "1,000 spheres r 0.2 m poured into an open box: no overlap, none leaves the box";
-  const double half = innerHalfWidth(gridSide(kCount));
-  scene.makeMeter = [half](double, double duration) {
-    return std::make_unique<PileMeter>(5, half, duration);
-  };
-  return scene;
+std::vector<SceneEntry> pileScenes() {
+  std::vector<SceneEntry> entries;
+  entries.push_back({
+      .name = "spherepile",
+      .description = "1,000 spheres r 0.2 m poured into an open box on the floor",
+      .build = [] { return spherePile(kPileCount); },
+      .quickDuration = 1.5,
+      .needs = {},
+      .makeMeter = [](const SceneSpec&, double, double duration) {
+        return std::make_unique<PileMeter>(5, innerHalfWidth(gridSide(kPileCount)), duration);
+      },
+      .answer = "1,000 spheres r 0.2 m poured into an open box: no overlap, none leaves the box",
+      // Soft contacts under a pile's weight sink by millimetres; a tenth of the radius would be
+      // spheres visibly passing into each other.
+      .tolerance = 0.02,
+      // A quarter of the radius: spheres visibly inside each other.
+      .peerTolerance = 0.05,
+  });
+  return entries;
 }
 
-}  // namespace bench
+}  // namespace tumble::catalog

@@ -7,7 +7,7 @@
 
 #include "scene_spec.h"
 
-namespace bench {
+namespace tumble::catalog {
 
 /// The angle (rad) between a body's local +y axis and the world's +y axis.
 inline double tiltFromUp(const Eigen::Quaterniond& orientation) {
@@ -49,4 +49,4 @@ inline Eigen::Vector3d spinMomentum(const BodySpec& body, const BodyState& state
   return state.orientation * body.principalInertia.cwiseProduct(bodyOmega);
 }
 
-}  // namespace bench
+}  // namespace tumble::catalog

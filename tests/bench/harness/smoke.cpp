@@ -1,0 +1,77 @@
+// bench_smoke: every engine adapter built in, with its "default" and "accurate" presets, over
+// every benchmark scene of the catalogue for the scene's quick duration at 1/60 s; each run's
+// error beside the scene's answer and its peer tolerance (SceneEntry::peerTolerance). Exits 1
+// when any run is out of tolerance or does not finish. Run by hand, not by ctest: peers are
+// not held to Tumble's tests.
+//
+//   bench_smoke [--engines tumble,bullet,...] [--scenes a,b]
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "bench_scene.h"
+#include "run.h"
+
+namespace bench {
+namespace {
+
+constexpr double kDt = 1.0 / 60.0;
+constexpr unsigned kRunTimeLimitSeconds = 120;
+
+std::set<std::string> listArgument(int& i, int argc, char** argv) {
+  if (i + 1 >= argc) throw std::invalid_argument(std::string(argv[i]) + " needs a value");
+  std::set<std::string> items;
+  std::stringstream stream(argv[++i]);
+  std::string item;
+  while (std::getline(stream, item, ','))
+    if (!item.empty()) items.insert(item);
+  return items;
+}
+
+int run(int argc, char** argv) {
+  std::set<std::string> engines, sceneNames;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--engines") engines = listArgument(i, argc, argv);
+    else if (arg == "--scenes") sceneNames = listArgument(i, argc, argv);
+    else throw std::invalid_argument("unknown argument '" + arg + "' (see the comment atop smoke.cpp)");
+  }
+  int failures = 0, runs = 0;
+  for (const auto& adapter : makeAdapters()) {
+    if (!engines.empty() && !engines.count(adapter->engine())) continue;
+    std::printf("%s %s\n", adapter->engine().c_str(), adapter->version().c_str());
+    for (const BenchScene& scene : allScenes()) {
+      if (!sceneNames.empty() && !sceneNames.count(scene.spec.name)) continue;
+      for (const char* preset : {"default", "accurate"}) {
+        const RunResult r = runSceneIsolated(*adapter, scene, preset, kDt, scene.quickDuration,
+                                             kRunTimeLimitSeconds);
+        const double error = r.measurement.error;
+        const bool ok = r.status == "ok" && std::isfinite(error) && error <= scene.peerTolerance;
+        ++runs;
+        if (!ok) ++failures;
+        std::printf("  %-9s %-12s %-18s %12.4g %-5s <= %-8.3g %s%s\n", preset,
+                    scene.spec.name.c_str(), r.measurement.errorName.c_str(), error,
+                    r.measurement.errorUnit.c_str(), scene.peerTolerance, ok ? "ok" : "FAIL",
+                    r.status == "ok" ? "" : (" (" + r.status + ")").c_str());
+      }
+    }
+  }
+  std::printf("%d of %d runs outside tolerance\n", failures, runs);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace bench
+
+int main(int argc, char** argv) {
+  try {
+    return bench::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_smoke: %s\n", e.what());
+    return 2;
+  }
+}
