@@ -1,6 +1,8 @@
 #pragma once
 // A scene described without any engine's types, so that every engine in the benchmark builds
 // exactly the same bodies: same shapes, masses, inertias, poses, velocities and materials.
+// catalog::toSpec makes one from a catalogue scene, with the masses and inertias Tumble derives
+// from each body's shape and mass or density.
 //
 // Conventions shared by every adapter:
 // - metres, kilograms, seconds; y is up; gravity is `SceneSpec::gravity` (normally (0, -9.81, 0));
