@@ -41,9 +41,12 @@ struct Pose {
 /// The cross-product matrix: `skew(a) * b == a.cross(b)`.
 inline Mat3 skew(const Vec3& a) {
   Mat3 m;
+  // Laid out as the matrix's three rows.
+  // clang-format off
   m << 0.0, -a.z(), a.y(),
        a.z(), 0.0, -a.x(),
        -a.y(), a.x(), 0.0;
+  // clang-format on
   return m;
 }
 
