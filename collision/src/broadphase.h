@@ -59,7 +59,8 @@ private:
     Aabb box;
     Aabb fat;
     bool alive = false;
-    bool dirty = false;  // its fat box was made (or it came) since the pairs were last brought up to date
+    // Its fat box was made (or it came) since the pairs were last brought up to date.
+    bool dirty = false;
   };
   struct FatPair {
     ColliderId a;

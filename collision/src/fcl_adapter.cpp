@@ -1,5 +1,5 @@
 // The one place Tumble talks to FCL. Each workaround below answers a measured fault of FCL 0.7
-// (shared/FCL-NOTES.md, summarised in docs/collision.md):
+// (docs/collision.md, "FCL 0.7 caveats", lists them with what was measured):
 //  - every request names GST_LIBCCD: GST_INDEP gives negative depths and local-frame normals for
 //    any pair with a cone;
 //  - FCL's cone runs along +z; Tumble's along +y, so the cone's FCL transform is turned by -90

@@ -16,7 +16,8 @@ DT = 1.0 / 60.0
 
 
 def floor():
-    # A large static box whose top face is the plane y = 0 (never an infinite plane: see DESIGN).
+    # A large static box whose top face is the plane y = 0, never an infinite plane: FCL's
+    # half-space gets cone contacts wrong (docs/collision.md, FCL 0.7 caveats).
     return {"name": "floor", "type": "static", "shape": {"box": {"half_extents": [50.0, 0.5, 50.0]}},
             "position": [0.0, -0.5, 0.0]}
 

@@ -2,7 +2,7 @@
 // worked out by hand. Tolerances: pairs FCL solves in closed form (sphere-sphere, sphere-box,
 // box-box) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone go through libccd's
 // MPR, which converges to about 1e-6 on support distances but leaves normals off by up to ~5e-4
-// on the slant for a sphere (FCL-NOTES: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3 for a box
+// on the slant for a sphere (measured: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3 for a box
 // vertex pressed into it (measured here), so those are checked to 1e-4 in depth and 3e-3 in
 // normal.
 
@@ -366,7 +366,8 @@ TEST(CollisionConeGround, OnItsBaseSpansTheDisc) {
 }
 
 TEST(CollisionConeGround, FootprintDoesNotJumpUnderNudges) {
-  // FCL's own single point jumps across the disc for these nudges (FCL-NOTES section 2).
+  // FCL's own single point jumps across the disc for these nudges (docs/collision.md, FCL 0.7
+  // caveats).
   const Pose pose = restingOnGround(kCone, Quat::Identity(), 0.01);
   const Manifold base = *collide(kGround, kGroundPose, kCone, pose);
   Pose tilted = pose;

@@ -149,7 +149,8 @@ TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
     }
     return at(centre, rotation(-(0.02 + speed * step) / r, Vec3::UnitZ()));
   };
-  const Counts run = follow(block, ball, path, static_cast<int>(600 / kScale));  // 60 degrees over the edge
+  // 60 degrees over the edge.
+  const Counts run = follow(block, ball, path, static_cast<int>(600 / kScale));
   EXPECT_GT(run.reused, 100u);
   EXPECT_GT(run.built, 100u);
 }

@@ -171,7 +171,8 @@ TEST(Dzhanibekov, ImplicitGyroscopicFlipsAndNeverGainsEnergy) {
   const Trajectory run = simulate(AngularIntegrator::ImplicitGyroscopic);
   EXPECT_GE(flips(run.orientations).size(), 6u);
   EXPECT_FALSE(run.energyEverRose);
-  EXPECT_GT(run.maxEnergyDrift, 0.0);  // it is dissipative: the price of its unconditional stability
+  // It is dissipative: the price of its unconditional stability.
+  EXPECT_GT(run.maxEnergyDrift, 0.0);
 }
 
 TEST(Dzhanibekov, TutorialIntegratorNeverFlips) {

@@ -63,7 +63,8 @@ TEST(SpinningFriction, ASpinningSphereStopsWhenTheTorqueSays) {
     if (std::abs(world.body(id).angularVelocity().y()) < 1e-3) stopped = 10.0 + i * kDt;
   }
   EXPECT_NEAR(stopped / (10.0 / alpha), 1.0, 0.02);
-  EXPECT_LT((world.body(id).position() - Vec3(0.0, 0.5, 0.0)).norm(), 1e-3);  // in place, not wandering
+  // In place, not wandering.
+  EXPECT_LT((world.body(id).position() - Vec3(0.0, 0.5, 0.0)).norm(), 1e-3);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ struct BodyDef {
 class Body {
 public:
   BodyType type() const { return type_; }                         ///< static, kinematic or dynamic
-  bool isDynamic() const { return type_ == BodyType::Dynamic; }   ///< responds to forces and contacts
+  bool isDynamic() const { return type_ == BodyType::Dynamic; }   ///< moved by forces and contacts
   const std::string& name() const { return name_; }               ///< as given in its BodyDef
   const collision::Shape& shape() const { return shape_; }        ///< sizes in m, shape frame
   /// Where the shape's own frame sits relative to the centre of mass (a cone's is offset).

@@ -45,7 +45,7 @@ inline constexpr double kPairCacheMarginShare = 0.25;
 struct PairCacheStats {
   std::size_t reused = 0;       ///< manifolds refreshed from the previous update's
   std::size_t narrowphase = 0;  ///< candidate pairs that went through the narrowphase
-  std::size_t separated = 0;    ///< candidate pairs a cheap bound showed apart by more than the margin
+  std::size_t separated = 0;    ///< candidate pairs a cheap bound showed to lie beyond the margin
 };
 
 /// Whether the last update() reached a budget and so left contacts out.
