@@ -98,9 +98,18 @@ TEST_P(SceneEntries, BuildsAndStaysFiniteOverItsQuickDuration) {
   EXPECT_TRUE(std::isfinite(world->kineticEnergy()));
 }
 
-TEST_P(SceneEntries, MeetsItsMeter) {
+// Over the scenes with a known answer only; the others are scenes to look at.
+class MeteredSceneEntries : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> meteredSceneNames() {
+  std::vector<std::string> names;
+  for (const SceneEntry& entry : catalog::scenes())
+    if (entry.makeMeter) names.push_back(entry.name);
+  return names;
+}
+
+TEST_P(MeteredSceneEntries, MeetsItsMeter) {
   const SceneEntry& entry = entryNamed(GetParam());
-  if (!entry.makeMeter) GTEST_SKIP() << "no known answer: a scene to look at";
   const Scene scene = entry.build();
   const std::unique_ptr<World> world = buildWorld(scene);
   const std::unique_ptr<catalog::Meter> meter =
@@ -140,6 +149,8 @@ TEST_P(SceneEntries, EngineNeutralScenesBecomeSpecsOfTheSameBodies) {
 
 INSTANTIATE_TEST_SUITE_P(SceneCatalog, SceneEntries,
                          ::testing::ValuesIn(testing::builtinSceneNames()),
+                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(SceneCatalog, MeteredSceneEntries, ::testing::ValuesIn(meteredSceneNames()),
                          [](const auto& info) { return info.param; });
 
 TEST(SceneCatalog, TheTutorialSceneIsTumbleOnly) {
