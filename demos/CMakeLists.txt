@@ -86,6 +86,7 @@ add_executable(tumble-viewer
   viewer/energy_history.cpp
   viewer/main.cpp
   viewer/panel.cpp
+  viewer/setting_controls.cpp
   viewer/picking.cpp
   viewer/script_report.cpp
   viewer/viewer_app.cpp

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(tumble_engine
   src/body.cpp
   src/contact_solver.cpp
+  src/field_table.cpp
   src/integrators.cpp
   src/mass_properties.cpp
   src/scene_build.cpp

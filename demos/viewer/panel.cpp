@@ -7,29 +7,12 @@
 #include <cstdio>
 #include <string>
 
+#include "setting_controls.h"
 #include "tumble/scene.h"
 #include "tumble/world.h"
 
 namespace tumble::viewer {
 namespace {
-
-template <typename Enum, std::size_t N>
-bool enumCombo(const char* label, Enum& value, const std::array<Enum, N>& choices,
-               std::string_view (*name)(Enum)) {
-  bool changed = false;
-  const std::string current(name(value));
-  if (ImGui::BeginCombo(label, current.c_str())) {
-    for (const Enum choice : choices) {
-      const std::string text(name(choice));
-      if (ImGui::Selectable(text.c_str(), choice == value)) {
-        changed = choice != value;
-        value = choice;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  return changed;
-}
 
 void sceneControls(PanelState& state) {
   ImGui::SetNextItemWidth(150);
@@ -58,17 +41,7 @@ void settingControls(PanelState& state) {
   ImGui::PushItemWidth(150);
   ImGui::SliderScalar("dt (s)", ImGuiDataType_Double, &state.dt, &dtLow, &dtHigh, "%.5f",
                       ImGuiSliderFlags_Logarithmic);
-  WorldSettings& s = state.settings;
-  bool changed = ImGui::SliderInt("substeps", &s.substeps, 1, 32);
-  changed |= ImGui::SliderInt("iterations", &s.iterations, 1, 64);
-  changed |= enumCombo("integrator", s.angularIntegrator,
-                       std::array{AngularIntegrator::Tutorial, AngularIntegrator::ImplicitGyroscopic,
-                                  AngularIntegrator::Symplectic2, AngularIntegrator::Symplectic4},
-                       integratorName);
-  changed |= enumCombo("solver", s.contactSolver,
-                       std::array{ContactSolver::SequentialImpulse, ContactSolver::SoftStep},
-                       solverName);
-  if (changed) state.settingsChanged = true;
+  if (worldSettingControls(state.settings)) state.settingsChanged = true;
   const double forceLow = 1.0, forceHigh = 5000.0;
   ImGui::SliderScalar("click force (N)", ImGuiDataType_Double, &state.clickForce, &forceLow,
                       &forceHigh, "%.0f", ImGuiSliderFlags_Logarithmic);

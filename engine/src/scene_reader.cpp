@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <span>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -17,7 +18,9 @@
 
 #include "scene_build.h"
 #include "tumble/internal/validation.h"
+#include "tumble/enum_names.h"
 #include "tumble/scene.h"
+#include "tumble/world_settings_fields.h"
 
 namespace tumble {
 namespace {
@@ -46,7 +49,7 @@ std::string formatNumber(double value) {
   return out.str();
 }
 
-std::string listOf(std::initializer_list<std::string_view> names) {
+std::string listOf(std::span<const std::string_view> names) {
   std::string out;
   for (std::string_view name : names) {
     if (!out.empty()) out += ", ";
@@ -99,11 +102,11 @@ public:
 
 private:
   void readWorld(const Json& world, const std::string& path, Scene& scene) const {
-    requireObject(world, path,
-                  {"gravity", "dt", "substeps", "iterations", "integrator", "solver", "sleeping",
-                   "duration", "rotation_update", "damping_model"});
-    WorldSettings& s = scene.settings;
-    if (const Json* v = find(world, "gravity")) s.gravity = vec3(*v, child(path, "gravity"));
+    std::vector<std::string_view> keys{"dt", "duration"};
+    forEachField(kWorldSettingsFields, [&](const auto& field) {
+      if (field.stored != Stored::Never) keys.push_back(field.key);
+    });
+    requireObject(world, path, keys);
     if (const Json* v = find(world, "dt")) {
       scene.dt = positive(*v, child(path, "dt"));
       if (scene.dt > kMaxTimeStep) {
@@ -112,29 +115,55 @@ private:
       }
     }
     if (const Json* v = find(world, "duration")) scene.duration = positive(*v, child(path, "duration"));
-    if (const Json* v = find(world, "substeps")) {
-      s.substeps = wholeNumber(*v, child(path, "substeps"), 1, kMaxSubsteps);
+    forEachField(kWorldSettingsFields, [&](const auto& field) {
+      if (field.stored == Stored::Never) return;
+      if (const Json* v = find(world, field.key)) field.of(scene.settings) = value(field, *v, child(path, field.key));
+    });
+  }
+
+  // --- a field of a table, read and checked against its range ---
+
+  template <typename Record>
+  double value(const Field<Record, double>& field, const Json& v, const std::string& path) const {
+    const double x = number(v, path);
+    if (!field.range.contains(x)) {
+      fail(path, rangeRequirement(field.range, false) + ", got " + formatNumber(x));
     }
-    if (const Json* v = find(world, "iterations")) {
-      s.iterations = wholeNumber(*v, child(path, "iterations"), 1, 1000);
+    return x;
+  }
+
+  template <typename Record>
+  int value(const Field<Record, int>& field, const Json& v, const std::string& path) const {
+    return wholeNumber(v, path, static_cast<int>(field.range.low), static_cast<int>(field.range.high));
+  }
+
+  template <typename Record>
+  Vec3 value(const Field<Record, Vec3>&, const Json& v, const std::string& path) const {
+    return vec3(v, path);
+  }
+
+  template <typename Record>
+  bool value(const Field<Record, bool>&, const Json& v, const std::string& path) const {
+    return boolean(v, path);
+  }
+
+  template <typename Record, NamedEnum Enum>
+  Enum value(const Field<Record, Enum>& field, const Json& v, const std::string& path) const {
+    std::string what(field.key);
+    std::replace(what.begin(), what.end(), '_', ' ');
+    return named<Enum>(v, path, what);
+  }
+
+  template <typename Record>
+  std::optional<SplittingAxes> value(const Field<Record, std::optional<SplittingAxes>>&, const Json& v,
+                                     const std::string& path) const {
+    requireArray(v, path, 3);
+    SplittingAxes axes{};
+    for (std::size_t i = 0; i < 3; ++i) axes[i] = wholeNumber(v[i], element(path, i), 0, 2);
+    if (axes[0] == axes[1] || axes[1] == axes[2] || axes[0] == axes[2]) {
+      fail(path, "must be an ordering of 0, 1 and 2, each once");
     }
-    if (const Json* v = find(world, "integrator")) {
-      s.angularIntegrator = named(*v, child(path, "integrator"), "integrator", integratorFromName,
-                                  {"tutorial", "implicit_gyroscopic", "symplectic2", "symplectic4"});
-    }
-    if (const Json* v = find(world, "solver")) {
-      s.contactSolver = named(*v, child(path, "solver"), "solver", solverFromName,
-                              {"sequential_impulse", "soft_step"});
-    }
-    if (const Json* v = find(world, "rotation_update")) {
-      s.rotationUpdate = named(*v, child(path, "rotation_update"), "rotation update",
-                               rotationUpdateFromName, {"exponential_map", "tutorial"});
-    }
-    if (const Json* v = find(world, "damping_model")) {
-      s.dampingModel = named(*v, child(path, "damping_model"), "damping model",
-                             dampingModelFromName, {"exponential", "per_frame"});
-    }
-    if (const Json* v = find(world, "sleeping")) s.sleeping = boolean(*v, child(path, "sleeping"));
+    return axes;
   }
 
   BodyDef readBody(const Json& body, const std::string& path) const {
@@ -148,8 +177,7 @@ private:
       def.name = text(*v, child(path, "name"), kMaxSceneNameBytes);
     }
     if (const Json* v = find(body, "type")) {
-      def.type = named(*v, child(path, "type"), "body type", bodyTypeFromName,
-                       {"dynamic", "static", "kinematic"});
+      def.type = named<BodyType>(*v, child(path, "type"), "body type");
     }
     const Json* shape = find(body, "shape");
     if (!shape) fail(child(path, "shape"), "missing required key (every body needs a shape)");
@@ -241,6 +269,11 @@ private:
 
   void requireObject(const Json& value, const std::string& path,
                      std::initializer_list<std::string_view> keys) const {
+    requireObject(value, path, std::span<const std::string_view>(keys.begin(), keys.size()));
+  }
+
+  void requireObject(const Json& value, const std::string& path,
+                     std::span<const std::string_view> keys) const {
     if (!value.is_object()) wrongType(value, path, "an object");
     for (const auto& [key, unused] : value.items()) {
       bool known = false;
@@ -333,15 +366,13 @@ private:
     return q;
   }
 
-  template <typename Enum>
-  Enum named(const Json& value, const std::string& path, std::string_view what,
-             std::optional<Enum> (*lookup)(std::string_view),
-             std::initializer_list<std::string_view> names) const {
+  template <NamedEnum Enum>
+  Enum named(const Json& value, const std::string& path, std::string_view what) const {
     const std::string name = string(value, path);
-    const auto found = lookup(name);
+    const std::optional<Enum> found = enumFromName<Enum>(name);
     if (!found) {
       fail(path, "unknown " + std::string(what) + " " + quoted(name) + " (expected one of " +
-                     listOf(names) + ")");
+                     enumNameList<Enum>() + ")");
     }
     return *found;
   }

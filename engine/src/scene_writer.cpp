@@ -1,9 +1,11 @@
 // Scene -> JSON that reads back to the same Scene. Numbers go through nlohmann's shortest
 // round-trip formatting, so every double comes back bit for bit. Body keys equal to BodyDef's
-// defaults are left out to keep saved files short; world keys are always written, so a saved
-// file says exactly how it runs.
+// defaults are left out to keep saved files short; the world keys a scene always had are always
+// written, so a saved file says exactly how it runs, and the other settings when they differ from
+// their defaults (kWorldSettingsFields says which are which).
 
 #include <cmath>
+#include <optional>
 #include <fstream>
 #include <string>
 #include <unordered_map>
@@ -12,7 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "tumble/internal/validation.h"
+#include "tumble/enum_names.h"
 #include "tumble/scene.h"
+#include "tumble/world_settings_fields.h"
 
 namespace tumble {
 namespace {
@@ -29,26 +33,6 @@ bool same(const Vec3& a, const Vec3& b) {
 
 [[noreturn]] void unsupported(const std::string& field, const std::string& reason) {
   throw Error(field + ": " + reason);
-}
-
-// WorldSettings fields the format has no key for: saving a non-default one would lose it.
-void requireDefaultsWithoutKeys(const WorldSettings& s) {
-  const WorldSettings d;
-  auto check = [](bool isDefault, const char* field) {
-    if (!isDefault) unsupported(std::string("settings.") + field,
-                                    "the scene format has no key for it; only its default can be saved");
-  };
-  check(s.relaxIterations == d.relaxIterations, "relax_iterations");
-  check(s.contactHertz == d.contactHertz, "contact_hertz");
-  check(s.contactDampingRatio == d.contactDampingRatio, "contact_damping_ratio");
-  check(s.maxPushVelocity == d.maxPushVelocity, "max_push_velocity");
-  check(s.baumgarte == d.baumgarte, "baumgarte");
-  check(s.linearSlop == d.linearSlop, "linear_slop");
-  check(s.restitutionThreshold == d.restitutionThreshold, "restitution_threshold");
-  check(!s.splittingAxes.has_value(), "splitting_axes");
-  check(s.sleepLinearSpeed == d.sleepLinearSpeed, "sleep_linear_speed");
-  check(s.sleepAngularSpeed == d.sleepAngularSpeed, "sleep_angular_speed");
-  check(s.sleepTime == d.sleepTime, "sleep_time");
 }
 
 // Text the reader would refuse (and that nlohmann could not even write, if it is not UTF-8).
@@ -80,20 +64,34 @@ void requireReadableBodies(const std::vector<BodyDef>& bodies) {
   }
 }
 
+bool same(int a, int b) { return a == b; }
+bool same(bool a, bool b) { return a == b; }
+template <NamedEnum Enum>
+bool same(Enum a, Enum b) { return a == b; }
+bool same(const std::optional<SplittingAxes>& a, const std::optional<SplittingAxes>& b) { return a == b; }
+
+Json value(double v) { return v; }
+Json value(int v) { return v; }
+Json value(bool v) { return v; }
+Json value(const Vec3& v) { return array(v); }
+template <NamedEnum Enum>
+Json value(Enum v) { return nameOf(v); }
+Json value(const std::optional<SplittingAxes>& axes) { return Json::array({(*axes)[0], (*axes)[1], (*axes)[2]}); }
+
 Json worldJson(const Scene& scene) {
-  const WorldSettings& s = scene.settings;
-  requireDefaultsWithoutKeys(s);
+  const WorldSettings defaults;
   Json world = Json::object();
-  world["gravity"] = array(s.gravity);
-  world["dt"] = scene.dt;
-  world["duration"] = scene.duration;
-  world["substeps"] = s.substeps;
-  world["iterations"] = s.iterations;
-  world["integrator"] = integratorName(s.angularIntegrator);
-  world["rotation_update"] = rotationUpdateName(s.rotationUpdate);
-  world["damping_model"] = dampingModelName(s.dampingModel);
-  world["solver"] = solverName(s.contactSolver);
-  world["sleeping"] = s.sleeping;
+  forEachField(kWorldSettingsFields, [&](const auto& field) {
+    const auto& v = field.of(scene.settings);
+    const bool written = field.stored == Stored::Always ||
+                         (field.stored == Stored::WhenChanged && !same(v, field.of(defaults)));
+    if (written) world[field.key] = value(v);
+    // The step follows gravity, where the format's files have always had it.
+    if (field.key == "gravity") {
+      world["dt"] = scene.dt;
+      world["duration"] = scene.duration;
+    }
+  });
   return world;
 }
 

@@ -11,8 +11,10 @@
 #include <variant>
 
 #include "contact_solver.h"
+#include "tumble/enum_names.h"
 #include "tumble/internal/validation.h"
 #include "tumble/mass_properties.h"
+#include "tumble/world_settings_fields.h"
 
 namespace tumble::detail {
 namespace {
@@ -47,27 +49,22 @@ void writeShape(ByteWriter& out, const collision::Shape& shape) {
   }
 }
 
+void put(ByteWriter& out, double v) { out.f64(v); }
+void put(ByteWriter& out, int v) { out.i32(v); }
+void put(ByteWriter& out, bool v) { out.boolean(v); }
+void put(ByteWriter& out, const Vec3& v) { out.vec3(v); }
+template <NamedEnum Enum>
+void put(ByteWriter& out, Enum v) { out.u8(static_cast<std::uint8_t>(v)); }
+void put(ByteWriter& out, const std::optional<SplittingAxes>& axes) {
+  out.boolean(axes.has_value());
+  for (int axis : axes.value_or(SplittingAxes{0, 1, 2})) out.i32(axis);
+}
+
+// Every stored setting, in table order.
 void writeSettings(ByteWriter& out, const WorldSettings& s) {
-  out.vec3(s.gravity);
-  out.i32(s.substeps);
-  out.u8(static_cast<std::uint8_t>(s.angularIntegrator));
-  out.u8(static_cast<std::uint8_t>(s.rotationUpdate));
-  out.u8(static_cast<std::uint8_t>(s.dampingModel));
-  out.boolean(s.splittingAxes.has_value());
-  for (int axis : s.splittingAxes.value_or(SplittingAxes{0, 1, 2})) out.i32(axis);
-  out.u8(static_cast<std::uint8_t>(s.contactSolver));
-  out.i32(s.iterations);
-  out.i32(s.relaxIterations);
-  out.f64(s.contactHertz);
-  out.f64(s.contactDampingRatio);
-  out.f64(s.maxPushVelocity);
-  out.f64(s.baumgarte);
-  out.f64(s.linearSlop);
-  out.f64(s.restitutionThreshold);
-  out.boolean(s.sleeping);
-  out.f64(s.sleepLinearSpeed);
-  out.f64(s.sleepAngularSpeed);
-  out.f64(s.sleepTime);
+  forEachField(kWorldSettingsFields, [&](const auto& field) {
+    if (field.stored != Stored::Never) put(out, field.of(s));
+  });
 }
 
 void writePairs(ByteWriter& out, const std::vector<ContactPair>& pairs) {
@@ -141,7 +138,7 @@ constexpr std::size_t kMinManifoldBytes = 4 + 4 + 8 + 8 + 72 + 1 + (1 + 56 + 24 
 constexpr std::size_t kPairBytes = 24;
 
 template <typename Enum>
-Enum readEnum(ByteReader& in, int last, const char* field) {
+Enum readEnum(ByteReader& in, int last, std::string_view field) {
   const int v = in.u8();
   if (v > last) {
     in.fail(std::string(field) + " = " + std::to_string(v) + ": must be 0 to " + std::to_string(last));
@@ -162,36 +159,36 @@ collision::Shape readShape(ByteReader& in) {
   }
 }
 
-WorldSettings readSettings(ByteReader& in) {
-  in.section("settings");
-  WorldSettings s;
-  s.gravity = in.vec3();
-  s.substeps = in.i32();
-  s.angularIntegrator = readEnum<AngularIntegrator>(in, 3, "angular_integrator");
-  s.rotationUpdate = readEnum<RotationUpdate>(in, 1, "rotation_update");
-  s.dampingModel = readEnum<DampingModel>(in, 1, "damping_model");
+template <typename Record>
+double take(ByteReader& in, const Field<Record, double>&) { return in.f64(); }
+template <typename Record>
+int take(ByteReader& in, const Field<Record, int>&) { return in.i32(); }
+template <typename Record>
+bool take(ByteReader& in, const Field<Record, bool>&) { return in.boolean(); }
+template <typename Record>
+Vec3 take(ByteReader& in, const Field<Record, Vec3>&) { return in.vec3(); }
+template <typename Record, NamedEnum Enum>
+Enum take(ByteReader& in, const Field<Record, Enum>& field) {
+  return readEnum<Enum>(in, static_cast<int>(kEnumCount<Enum>) - 1, field.key);
+}
+template <typename Record>
+std::optional<SplittingAxes> take(ByteReader& in, const Field<Record, std::optional<SplittingAxes>>& field) {
   const bool hasAxes = in.boolean();
   SplittingAxes axes{};
   for (int& axis : axes) axis = in.i32();
-  if (hasAxes) {
-    s.splittingAxes = axes;
-  } else if (axes != SplittingAxes{0, 1, 2}) {
-    // What the writer puts in the unused slots: any other bytes there are not a saved world.
-    in.fail("splitting_axes: with none set, the stored axes must be 0, 1, 2");
-  }
-  s.contactSolver = readEnum<ContactSolver>(in, 1, "contact_solver");
-  s.iterations = in.i32();
-  s.relaxIterations = in.i32();
-  s.contactHertz = in.f64();
-  s.contactDampingRatio = in.f64();
-  s.maxPushVelocity = in.f64();
-  s.baumgarte = in.f64();
-  s.linearSlop = in.f64();
-  s.restitutionThreshold = in.f64();
-  s.sleeping = in.boolean();
-  s.sleepLinearSpeed = in.f64();
-  s.sleepAngularSpeed = in.f64();
-  s.sleepTime = in.f64();
+  if (hasAxes) return axes;
+  // What the writer puts in the unused slots: any other bytes there are not a saved world.
+  if (axes != SplittingAxes{0, 1, 2}) in.fail(std::string(field.key) + ": with none set, the stored axes must be 0, 1, 2");
+  return std::nullopt;
+}
+
+// Every stored setting, in table order; the others keep their defaults.
+WorldSettings readSettings(ByteReader& in) {
+  in.section("settings");
+  WorldSettings s;
+  forEachField(kWorldSettingsFields, [&](const auto& field) {
+    if (field.stored != Stored::Never) field.of(s) = take(in, field);
+  });
   return s;
 }
 

@@ -10,52 +10,18 @@
 #include <utility>
 
 #include "contact_solver.h"
+#include "field_checks.h"
+#include "tumble/world_settings_fields.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
-#include "tumble/internal/workers.h"
 
 namespace tumble {
 
 using collision::detail::requireFinite;
-using collision::detail::requireInRange;
-using collision::detail::requireNonNegative;
 using collision::detail::requirePosition;
-using collision::detail::requirePositive;
 using collision::detail::requireUnitQuaternion;
 
-void validate(const WorldSettings& settings) {
-  requireFinite(settings.gravity, "gravity");
-  if (settings.substeps < 1 || settings.substeps > kMaxSubsteps) {
-    detail::throwField("substeps", settings.substeps,
-                       "must be a whole number from 1 to " + std::to_string(kMaxSubsteps));
-  }
-  if (settings.iterations < 1 || settings.iterations > 1000) {
-    detail::throwField("iterations", settings.iterations, "must be a whole number from 1 to 1000");
-  }
-  if (settings.relaxIterations < 0 || settings.relaxIterations > 1000) {
-    detail::throwField("relax_iterations", settings.relaxIterations, "must be a whole number from 0 to 1000");
-  }
-  requirePositive(settings.contactHertz, "contact_hertz");
-  requirePositive(settings.contactDampingRatio, "contact_damping_ratio");
-  requirePositive(settings.maxPushVelocity, "max_push_velocity");
-  requireInRange(settings.baumgarte, 0.0, 1.0, "baumgarte");
-  requireNonNegative(settings.linearSlop, "linear_slop");
-  requireNonNegative(settings.restitutionThreshold, "restitution_threshold");
-  requirePositive(settings.sleepLinearSpeed, "sleep_linear_speed");
-  requirePositive(settings.sleepAngularSpeed, "sleep_angular_speed");
-  requirePositive(settings.sleepTime, "sleep_time");
-  detail::requireThreadCount(settings.threads);
-  if (settings.splittingAxes) {
-    const SplittingAxes& axes = *settings.splittingAxes;
-    std::array<bool, 3> seen{};
-    for (int axis : axes) {
-      if (axis < 0 || axis > 2 || seen[static_cast<std::size_t>(axis)]) {
-        throw Error("splitting_axes: must be an ordering of 0, 1 and 2, each once");
-      }
-      seen[static_cast<std::size_t>(axis)] = true;
-    }
-  }
-}
+void validate(const WorldSettings& settings) { detail::checkFields(kWorldSettingsFields, settings); }
 
 World::World(const WorldSettings& settings)
     : settings_(settings), solver_(std::make_unique<detail::ImpulseSolver>()) {

@@ -8,6 +8,7 @@
 #include "builtin_scenes.h"
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
+#include "tumble/world_settings_fields.h"
 
 namespace tumble {
 namespace {
@@ -48,14 +49,11 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.description, b.description);
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.duration, b.duration);
-  EXPECT_EQ(a.settings.gravity, b.settings.gravity);
-  EXPECT_EQ(a.settings.substeps, b.settings.substeps);
-  EXPECT_EQ(a.settings.iterations, b.settings.iterations);
-  EXPECT_EQ(a.settings.angularIntegrator, b.settings.angularIntegrator);
-  EXPECT_EQ(a.settings.rotationUpdate, b.settings.rotationUpdate);
-  EXPECT_EQ(a.settings.dampingModel, b.settings.dampingModel);
-  EXPECT_EQ(a.settings.contactSolver, b.settings.contactSolver);
-  EXPECT_EQ(a.settings.sleeping, b.settings.sleeping);
+  forEachField(kWorldSettingsFields, [&](const auto& field) {
+    if (field.stored != Stored::Never) {
+      EXPECT_EQ(field.of(a.settings), field.of(b.settings)) << field.key;
+    }
+  });
   ASSERT_EQ(a.bodies.size(), b.bodies.size());
   for (std::size_t i = 0; i < a.bodies.size(); ++i) {
     expectSameBody(a.bodies[i], b.bodies[i], "bodies[" + std::to_string(i) + "]");
@@ -168,17 +166,41 @@ TEST(SceneRoundTrip, RefusesWhatTheFormatCannotSay) {
   scene.bodies[1].massProperties = MassProperties{2.0, Vec3(1.0, 1.0, 1.0)};
   EXPECT_TRUE(throwsErrorMentioning([&] { toJson(scene); }, {"bodies[1].mass_properties"}));
 
+}
+
+// Settings a scene writes only when they differ from their defaults come back as well; the
+// thread count is how a process runs the world, so it is not saved.
+TEST(SceneRoundTrip, EveryStoredSettingComesBack) {
   Scene tuned = everythingScene();
-  tuned.settings.contactHertz = 45.0;
-  EXPECT_TRUE(throwsErrorMentioning([&] { toJson(tuned); }, {"settings.contact_hertz", "no key"}));
+  WorldSettings& s = tuned.settings;
+  s.splittingAxes = SplittingAxes{2, 0, 1};
+  s.relaxIterations = 4;
+  s.contactHertz = 45.0;
+  s.contactDampingRatio = 0.7;
+  s.maxPushVelocity = 1.5;
+  s.baumgarte = 0.3;
+  s.linearSlop = 0.01;
+  s.restitutionThreshold = 0.25;
+  s.sleeping = true;
+  s.sleepLinearSpeed = 0.02;
+  s.sleepAngularSpeed = 0.04;
+  s.sleepTime = 1.25;
+  s.threads = 3;
+  const Scene back = parseScene(toJson(tuned), "tuned");
+  expectSameScene(tuned, back);
+  EXPECT_EQ(back.settings.threads, WorldSettings{}.threads);
+  expectSameWorlds(tuned, back, 20);
+  // A default is left out, so that a plain scene's file stays as short as it was.
+  EXPECT_EQ(toJson(everythingScene()).find("contact_hertz"), std::string::npos);
 }
 
 TEST(SceneRoundTrip, SaveLeavesNoFileWhenTheSceneCannotBeWritten) {
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "scene_unsaved.json";
   std::filesystem::remove(file);
-  Scene tuned = everythingScene();
-  tuned.settings.linearSlop = 0.01;
-  EXPECT_THROW(saveScene(tuned, file), Error);
+  Scene scene = everythingScene();
+  scene.bodies[1].mass.reset();
+  scene.bodies[1].massProperties = MassProperties{2.0, Vec3(1.0, 1.0, 1.0)};
+  EXPECT_THROW(saveScene(scene, file), Error);
   EXPECT_FALSE(std::filesystem::exists(file));
 }
 

@@ -81,8 +81,8 @@ Scene loadScene(const std::filesystem::path& file);
 std::unique_ptr<World> buildWorld(const Scene& scene);
 
 /// The scene as JSON that `parseScene` reads back to an equal Scene. Throws tumble::Error for
-/// what the format cannot express: `BodyDef::massProperties`, or a WorldSettings field that has
-/// no key and differs from its default.
+/// what the format cannot express: `BodyDef::massProperties`, or a thin shell that is not a
+/// sphere. The thread count is not saved (kWorldSettingsFields marks it Stored::Never).
 std::string toJson(const Scene& scene);
 
 /// Writes `toJson(scene)` to `file`; throws tumble::Error if it cannot.
