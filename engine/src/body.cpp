@@ -4,13 +4,13 @@
 #include <string>
 
 #include "tumble/error.h"
+#include "field_checks.h"
+#include "tumble/body_def_fields.h"
 #include "tumble/internal/validation.h"
 
 namespace tumble {
 
 using collision::detail::requireFinite;
-using collision::detail::requireInRange;
-using collision::detail::requireNonNegative;
 using collision::detail::requirePosition;
 using collision::detail::requireUnitQuaternion;
 namespace {
@@ -31,23 +31,45 @@ MassProperties resolveMass(const BodyDef& def) {
   return massPropertiesOf(def.shape, def.massDistribution, def.mass.value_or(1.0));
 }
 
-}  // namespace
-
-Body Body::fromDef(const BodyDef& def) {
+// Everything createBody refuses, checked in one place; returns the mass properties a dynamic
+// body gets, so that they are worked out once.
+MassProperties checkedMass(const BodyDef& def) {
   collision::validate(def.shape);
   requirePosition(def.position, "position");
   requireFinite(def.linearVelocity, "linear_velocity");
   requireFinite(def.angularVelocity, "angular_velocity");
   requireUnitQuaternion(def.orientation, "orientation");
-  requireNonNegative(def.linearDamping, "linear_damping");
-  requireNonNegative(def.angularDamping, "angular_damping");
-  requireFinite(def.gravityScale, "gravity_scale");
-  requireNonNegative(def.friction, "friction");
-  requireInRange(def.restitution, 0.0, 1.0, "restitution");
-  requireNonNegative(def.rollingResistance, "rolling_resistance");
-  requireNonNegative(def.spinningFriction, "spinning_friction");
+  detail::checkFields(kBodyDefFields, def);
   collision::detail::requireName(def.name, "name");
+  return def.type == BodyType::Dynamic ? resolveMass(def) : MassProperties{};
+}
 
+}  // namespace
+
+void validate(const BodyDef& def) { checkedMass(def); }
+
+void Body::setScalars(const BodyDef& def) {
+  linearDamping_ = def.linearDamping;
+  angularDamping_ = def.angularDamping;
+  gravityScale_ = def.gravityScale;
+  friction_ = def.friction;
+  restitution_ = def.restitution;
+  rollingResistance_ = def.rollingResistance;
+  spinningFriction_ = def.spinningFriction;
+}
+
+void Body::getScalars(BodyDef& def) const {
+  def.linearDamping = linearDamping_;
+  def.angularDamping = angularDamping_;
+  def.gravityScale = gravityScale_;
+  def.friction = friction_;
+  def.restitution = restitution_;
+  def.rollingResistance = rollingResistance_;
+  def.spinningFriction = spinningFriction_;
+}
+
+Body Body::fromDef(const BodyDef& def) {
+  const MassProperties props = checkedMass(def);
   Body body;
   body.type_ = def.type;
   body.name_ = def.name;
@@ -56,18 +78,11 @@ Body Body::fromDef(const BodyDef& def) {
   body.colliderPose_.position = -collision::centroid(def.shape);
   body.position_ = def.position;
   body.orientation_ = def.orientation.normalized();
-  body.linearDamping_ = def.linearDamping;
-  body.angularDamping_ = def.angularDamping;
-  body.gravityScale_ = def.gravityScale;
-  body.friction_ = def.friction;
-  body.restitution_ = def.restitution;
-  body.rollingResistance_ = def.rollingResistance;
-  body.spinningFriction_ = def.spinningFriction;
+  body.setScalars(def);
   body.collisionGroup_ = def.collisionGroup;
   body.collisionMask_ = def.collisionMask;
 
   if (def.type == BodyType::Dynamic) {
-    const MassProperties props = resolveMass(def);
     body.mass_ = props.mass;
     body.inverseMass_ = 1.0 / props.mass;
     body.principalInertia_ = props.principalInertia;

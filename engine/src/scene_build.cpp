@@ -17,26 +17,43 @@ SceneError::SceneError(std::string source, std::string path, std::string reason)
 
 namespace detail {
 
-std::unique_ptr<World> buildSceneWorld(const Scene& scene, const std::string& source) {
-  std::unique_ptr<World> world;
+namespace {
+
+// A body's error, headed by its index and followed by its name when that is fit to print (a name
+// that was itself refused is already in the message, quoted with escapes).
+SceneError bodyError(const std::string& source, std::size_t index, const BodyDef& def, const Error& e) {
+  std::string reason = e.what();
+  if (!def.name.empty() && collision::detail::textProblem(def.name, kMaxSceneNameBytes).empty()) {
+    reason += " (body '" + def.name + "')";
+  }
+  return SceneError(source, "bodies[" + std::to_string(index) + "]", reason);
+}
+
+}  // namespace
+
+void checkScene(const Scene& scene, const std::string& source) {
   try {
-    world = std::make_unique<World>(scene.settings);
-  } catch (const SceneError&) {
-    throw;
+    validate(scene.settings);
   } catch (const Error& e) {
     throw SceneError(source, "world", e.what());
   }
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    const BodyDef& def = scene.bodies[i];
     try {
-      world->createBody(def);
+      validate(scene.bodies[i]);
     } catch (const Error& e) {
-      std::string reason = e.what();
-      // A name that was itself refused is already in the message, quoted with escapes.
-      if (!def.name.empty() && collision::detail::textProblem(def.name, kMaxSceneNameBytes).empty()) {
-        reason += " (body '" + def.name + "')";
-      }
-      throw SceneError(source, "bodies[" + std::to_string(i) + "]", reason);
+      throw bodyError(source, i, scene.bodies[i], e);
+    }
+  }
+}
+
+std::unique_ptr<World> buildSceneWorld(const Scene& scene, const std::string& source) {
+  checkScene(scene, source);
+  auto world = std::make_unique<World>(scene.settings);
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    try {
+      world->createBody(scene.bodies[i]);
+    } catch (const Error& e) {
+      throw bodyError(source, i, scene.bodies[i], e);  // what no single body shows (ids run out)
     }
   }
   return world;

@@ -1,6 +1,6 @@
 // JSON -> Scene. Every value is checked where it is read, so each error can name its exact JSON
-// path; what only World knows how to judge (friction ranges, mass rules) is checked afterwards by
-// building a throwaway world, and reported against the body's path.
+// path; what createBody judges (friction ranges, mass rules) is checked afterwards by the same
+// validate(BodyDef) it calls, and reported against the body's path.
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +18,7 @@
 
 #include "scene_build.h"
 #include "tumble/internal/validation.h"
+#include "tumble/body_def_fields.h"
 #include "tumble/enum_names.h"
 #include "tumble/scene.h"
 #include "tumble/world_settings_fields.h"
@@ -167,11 +168,10 @@ private:
   }
 
   BodyDef readBody(const Json& body, const std::string& path) const {
-    requireObject(body, path,
-                  {"name", "type", "shape", "mass", "density", "position", "orientation",
-                   "linear_velocity", "angular_velocity", "friction", "restitution",
-                   "rolling_resistance", "spinning_friction", "linear_damping", "angular_damping",
-                   "gravity_scale"});
+    std::vector<std::string_view> keys{"name", "type", "shape", "mass", "density", "position",
+                                       "orientation", "linear_velocity", "angular_velocity"};
+    forEachField(kBodyDefFields, [&](const auto& field) { keys.push_back(field.key); });
+    requireObject(body, path, keys);
     BodyDef def;
     if (const Json* v = find(body, "name")) {
       def.name = text(*v, child(path, "name"), kMaxSceneNameBytes);
@@ -199,26 +199,11 @@ private:
     if (const Json* v = find(body, "angular_velocity")) {
       def.angularVelocity = vec3(*v, child(path, "angular_velocity"));
     }
-    // Ranges are World's to judge (negative friction, restitution above 1): see buildSceneWorld.
-    if (const Json* v = find(body, "friction")) def.friction = number(*v, child(path, "friction"));
-    if (const Json* v = find(body, "rolling_resistance")) {
-      def.rollingResistance = number(*v, child(path, "rolling_resistance"));
-    }
-    if (const Json* v = find(body, "spinning_friction")) {
-      def.spinningFriction = number(*v, child(path, "spinning_friction"));
-    }
-    if (const Json* v = find(body, "restitution")) {
-      def.restitution = number(*v, child(path, "restitution"));
-    }
-    if (const Json* v = find(body, "linear_damping")) {
-      def.linearDamping = number(*v, child(path, "linear_damping"));
-    }
-    if (const Json* v = find(body, "angular_damping")) {
-      def.angularDamping = number(*v, child(path, "angular_damping"));
-    }
-    if (const Json* v = find(body, "gravity_scale")) {
-      def.gravityScale = number(*v, child(path, "gravity_scale"));
-    }
+    // Ranges are validate(BodyDef)'s to judge (negative friction, restitution above 1), in the
+    // words createBody uses: see checkScene.
+    forEachField(kBodyDefFields, [&](const auto& field) {
+      if (const Json* v = find(body, field.key)) field.of(def) = number(*v, child(path, field.key));
+    });
     return def;
   }
 
@@ -532,7 +517,7 @@ Scene parseScene(std::string_view json, std::string_view sourceName) {
   Json::sax_parse(json.begin(), json.end(), &builder, nlohmann::json::input_format_t::json,
                   /*strict=*/true);
   Scene scene = SceneReader(source).read(builder.take());
-  detail::buildSceneWorld(scene, source);  // what World rejects, reported now rather than later
+  detail::checkScene(scene, source);  // what World would reject, reported now rather than later
   return scene;
 }
 

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tumble/internal/validation.h"
+#include "tumble/body_def_fields.h"
 #include "tumble/enum_names.h"
 #include "tumble/scene.h"
 #include "tumble/world_settings_fields.h"
@@ -132,15 +133,9 @@ Json bodyJson(const BodyDef& def, const std::string& path) {
   }
   if (!same(def.linearVelocity, d.linearVelocity)) body["linear_velocity"] = array(def.linearVelocity);
   if (!same(def.angularVelocity, d.angularVelocity)) body["angular_velocity"] = array(def.angularVelocity);
-  if (!same(def.friction, d.friction)) body["friction"] = def.friction;
-  if (!same(def.restitution, d.restitution)) body["restitution"] = def.restitution;
-  if (!same(def.rollingResistance, d.rollingResistance)) {
-    body["rolling_resistance"] = def.rollingResistance;
-  }
-  if (!same(def.spinningFriction, d.spinningFriction)) body["spinning_friction"] = def.spinningFriction;
-  if (!same(def.linearDamping, d.linearDamping)) body["linear_damping"] = def.linearDamping;
-  if (!same(def.angularDamping, d.angularDamping)) body["angular_damping"] = def.angularDamping;
-  if (!same(def.gravityScale, d.gravityScale)) body["gravity_scale"] = def.gravityScale;
+  forEachField(kBodyDefFields, [&](const auto& field) {
+    if (!same(field.of(def), field.of(d))) body[field.key] = field.of(def);
+  });
   return body;
 }
 

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "contact_solver.h"
+#include "tumble/body_def_fields.h"
 #include "tumble/enum_names.h"
 #include "tumble/internal/validation.h"
 #include "tumble/mass_properties.h"
@@ -290,23 +291,27 @@ bool sameBits(const Vec3& x, const Vec3& y) {
   return a.bytes() == b.bytes();
 }
 
-// A dynamic body holds either mass properties that passed validate() (given as such) or the ones
-// massPropertiesOf derived from its shape and mass (given a mass or a density), which for tiny or
-// huge shapes may round to moments validate() would refuse. Both are accepted, bit for bit, and
-// nothing else: a restore must take every world createBody can build.
-void requireMassTheEngineCanHold(const collision::Shape& shape, double mass, const Vec3& inertia) {
-  try {
-    validate(MassProperties{mass, inertia}, "mass_properties");
-  } catch (const Error&) {
-    if (!std::isfinite(mass) || mass <= 0.0) throw;
-    for (const MassDistribution distribution : {MassDistribution::Solid, MassDistribution::ThinShell}) {
-      if (distribution == MassDistribution::ThinShell && !std::holds_alternative<collision::Sphere>(shape)) {
-        continue;
-      }
-      if (sameBits(massPropertiesOf(shape, distribution, mass).principalInertia, inertia)) return;
+// The mass a dynamic body's definition gives, for this stored mass and inertia. A body holds
+// either the inertia massPropertiesOf derived from its shape and mass (given a mass or a
+// density), which for tiny or huge shapes may round to moments validate() would refuse, or mass
+// properties given as such. The first is given back as that mass, so that fromDef derives the
+// same bits again; anything else as mass properties, which fromDef checks.
+void setMass(BodyDef& def, double mass, const Vec3& inertia) {
+  for (const MassDistribution distribution : {MassDistribution::Solid, MassDistribution::ThinShell}) {
+    if (distribution == MassDistribution::ThinShell && !std::holds_alternative<collision::Sphere>(def.shape)) {
+      continue;
     }
-    throw;
+    try {
+      if (sameBits(massPropertiesOf(def.shape, distribution, mass).principalInertia, inertia)) {
+        def.mass = mass;
+        def.massDistribution = distribution;
+        return;
+      }
+    } catch (const Error&) {
+      break;  // a shape or mass no body can have: fromDef names what is wrong
+    }
   }
+  def.massProperties = MassProperties{mass, inertia};
 }
 
 bool sameShape(const collision::Shape& x, const collision::Shape& y) {
@@ -440,80 +445,63 @@ void checkContactReferences(const CollisionState& state, const std::vector<SlotS
 
 Body SnapshotCodec::readBody(ByteReader& in) {
   using namespace collision::detail;
-  Body b;
-  const auto type = readEnum<BodyType>(in, 2, "type");
-  b.type_ = type;
-  b.name_ = in.str();
-  b.shape_ = readShape(in);
-  b.collider_ = in.u32();
-  b.collisionGroup_ = in.u32();
-  b.collisionMask_ = in.u32();
-  b.position_ = in.vec3();
-  b.orientation_ = in.quat();
-  b.linearVelocity_ = in.vec3();
-  b.angularVelocity_ = in.vec3();
+  BodyDef def;
+  def.type = readEnum<BodyType>(in, 2, "type");
+  def.name = in.str();
+  def.shape = readShape(in);
+  const std::uint32_t collider = in.u32();
+  def.collisionGroup = in.u32();
+  def.collisionMask = in.u32();
+  def.position = in.vec3();
+  def.orientation = in.quat();
+  def.linearVelocity = in.vec3();
+  def.angularVelocity = in.vec3();
   const double mass = in.f64();
   const Vec3 inertia = in.vec3();
-  b.force_ = in.vec3();
-  b.torque_ = in.vec3();
-  b.linearDamping_ = in.f64();
-  b.angularDamping_ = in.f64();
-  b.gravityScale_ = in.f64();
-  b.friction_ = in.f64();
-  b.restitution_ = in.f64();
-  b.rollingResistance_ = in.f64();
-  b.spinningFriction_ = in.f64();
-  b.asleep_ = in.boolean();
-  b.restingTime_ = in.f64();
+  const Vec3 force = in.vec3();
+  const Vec3 torque = in.vec3();
+  forEachField(kBodyDefFields, [&](const auto& field) { field.of(def) = take(in, field); });
+  const bool asleep = in.boolean();
+  const double restingTime = in.f64();
 
+  Body b;
   checked(in, [&] {
-    collision::validate(b.shape_, "shape");
-    requirePosition(b.position_, "position");
-    // Stored, not renormalised: the restored world must hold the very same bits.
-    requireUnitQuaternion(b.orientation_, "orientation");
-    requireFinite(b.linearVelocity_, "linear_velocity");
-    requireFinite(b.angularVelocity_, "angular_velocity");
-    requireFinite(b.force_, "force");
-    requireFinite(b.torque_, "torque");
-    requireNonNegative(b.linearDamping_, "linear_damping");
-    requireNonNegative(b.angularDamping_, "angular_damping");
-    requireFinite(b.gravityScale_, "gravity_scale");
-    requireNonNegative(b.friction_, "friction");
-    requireInRange(b.restitution_, 0.0, 1.0, "restitution");
-    requireNonNegative(b.rollingResistance_, "rolling_resistance");
-    requireNonNegative(b.spinningFriction_, "spinning_friction");
-    requireNonNegative(b.restingTime_, "resting_time");
-    if (type == BodyType::Dynamic) {
-      requireMassTheEngineCanHold(b.shape_, mass, inertia);
-      return;
+    // What a definition does not hold: the forces since the last step and the time at rest.
+    requireFinite(force, "force");
+    requireFinite(torque, "torque");
+    requireNonNegative(restingTime, "resting_time");
+    if (def.type == BodyType::Dynamic) {
+      setMass(def, mass, inertia);
+    } else {
+      // +0 exactly: the body keeps no mass of its own, so a -0 here would not save back as read.
+      if (std::bit_cast<std::uint64_t>(mass) != 0 || !sameBits(inertia, Vec3::Zero())) {
+        tumble::detail::throwField("mass", mass, "a static or kinematic body has no mass or inertia: must be 0");
+      }
+      // Forces, resting time and sleep only ever reach dynamic bodies, and nothing moves a static one.
+      requireZero(force, "force", "a static or kinematic body accumulates no force");
+      requireZero(torque, "torque", "a static or kinematic body accumulates no torque");
+      if (restingTime != 0.0) {
+        tumble::detail::throwField("resting_time", restingTime, "only a dynamic body rests: must be 0");
+      }
+      if (asleep) throw Error("asleep = 1: only a dynamic body sleeps");
+      if (def.type == BodyType::Static) {
+        requireZero(def.linearVelocity, "linear_velocity", "a static body never moves");
+        requireZero(def.angularVelocity, "angular_velocity", "a static body never moves");
+      }
     }
-    // +0 exactly: the body keeps no mass of its own, so a -0 here would not save back as read.
-    if (std::bit_cast<std::uint64_t>(mass) != 0 || !sameBits(inertia, Vec3::Zero())) {
-      tumble::detail::throwField("mass", mass, "a static or kinematic body has no mass or inertia: must be 0");
-    }
-    // Forces, resting time and sleep only ever reach dynamic bodies, and nothing moves a static one.
-    requireZero(b.force_, "force", "a static or kinematic body accumulates no force");
-    requireZero(b.torque_, "torque", "a static or kinematic body accumulates no torque");
-    if (b.restingTime_ != 0.0) {
-      tumble::detail::throwField("resting_time", b.restingTime_, "only a dynamic body rests: must be 0");
-    }
-    if (b.asleep_) throw Error("asleep = 1: only a dynamic body sleeps");
-    if (type == BodyType::Static) {
-      requireZero(b.linearVelocity_, "linear_velocity", "a static body never moves");
-      requireZero(b.angularVelocity_, "angular_velocity", "a static body never moves");
-    }
+    b = Body::fromDef(def);  // checked and derived as createBody does
   });
-
-  // What Body::fromDef derives from these, derived the same way, so it cannot disagree.
-  b.colliderPose_ = Pose{-collision::centroid(b.shape_), Quat::Identity()};
-  if (type == BodyType::Dynamic) {
-    b.mass_ = mass;
-    b.inverseMass_ = 1.0 / mass;
-    b.principalInertia_ = inertia;
-    b.inverseInertiaBody_ = inertia.cwiseInverse();
-    b.isotropic_ = inertia.x() == inertia.y() && inertia.y() == inertia.z();
-  }
+  // The restored world must hold the very same bits: the orientation as stored, not renormalised
+  // as fromDef does, and a static body's velocities as stored (zero, but perhaps -0).
+  b.orientation_ = def.orientation;
+  b.linearVelocity_ = def.linearVelocity;
+  b.angularVelocity_ = def.angularVelocity;
   b.refreshWorldInertia();
+  b.collider_ = collider;
+  b.force_ = force;
+  b.torque_ = torque;
+  b.asleep_ = asleep;
+  b.restingTime_ = restingTime;
   return b;
 }
 
@@ -532,13 +520,9 @@ void SnapshotCodec::writeBody(ByteWriter& out, const Body& b) {
   out.vec3(b.principalInertia_);
   out.vec3(b.force_);
   out.vec3(b.torque_);
-  out.f64(b.linearDamping_);
-  out.f64(b.angularDamping_);
-  out.f64(b.gravityScale_);
-  out.f64(b.friction_);
-  out.f64(b.restitution_);
-  out.f64(b.rollingResistance_);
-  out.f64(b.spinningFriction_);
+  BodyDef scalars;
+  b.getScalars(scalars);
+  forEachField(kBodyDefFields, [&](const auto& field) { put(out, field.of(scalars)); });
   out.boolean(b.asleep_);
   out.f64(b.restingTime_);
 }

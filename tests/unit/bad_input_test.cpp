@@ -7,6 +7,7 @@
 
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
+#include "tumble/body_def_fields.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -117,6 +118,40 @@ TEST_F(BadInput, BodyStateFields) {
   def = BodyDef{};
   def.spinningFriction = kInf;
   expectRejected([&] { world.createBody(def); }, {"spinning_friction", "inf"});
+}
+
+// validate(BodyDef) is what createBody checks, without a world: the same refusals, word for word,
+// for every field of kBodyDefFields and for the rules beside the table.
+TEST_F(BadInput, ValidateBodyDefSaysWhatCreateBodySays) {
+  std::vector<BodyDef> bad;
+  forEachField(kBodyDefFields, [&](const auto& field) {
+    BodyDef def;
+    field.of(def) = kNaN;
+    bad.push_back(def);
+  });
+  bad.push_back(BodyDef{});
+  bad.back().position = Vec3(0, kInf, 0);
+  bad.push_back(BodyDef{});
+  bad.back().mass = 1.0;
+  bad.back().density = 2.0;
+  bad.push_back(withShape(collision::Sphere{-1.0}));
+  for (const BodyDef& def : bad) {
+    std::string fromValidate, fromCreate;
+    try {
+      validate(def);
+    } catch (const Error& e) {
+      fromValidate = e.what();
+    }
+    try {
+      world.createBody(def);
+    } catch (const Error& e) {
+      fromCreate = e.what();
+    }
+    EXPECT_FALSE(fromValidate.empty());
+    EXPECT_EQ(fromValidate, fromCreate);
+  }
+  EXPECT_EQ(fingerprint(world), before);
+  EXPECT_NO_THROW(validate(BodyDef{}));
 }
 
 TEST_F(BadInput, NonFiniteForcesTorquesAndImpulses) {

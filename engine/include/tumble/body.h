@@ -51,6 +51,10 @@ struct BodyDef {
   std::uint32_t collisionMask = collision::kAllGroups;  ///< the categories it touches (bits)
 };
 
+/// Throws tumble::Error naming the first field World::createBody would refuse (a shape's size,
+/// a position, a range in kBodyDefFields, the name, the mass); returns when it would accept it.
+void validate(const BodyDef& def);
+
 /// A body's state, read-only to callers: change it through World so that every change is checked.
 class Body {
 public:
@@ -107,6 +111,10 @@ private:
   friend class detail::ImpulseSolver;
   friend class detail::SnapshotCodec;
   static Body fromDef(const BodyDef& def);  // validates; throws tumble::Error
+  // The values kBodyDefFields describes, from and to a BodyDef, so that code walking the table
+  // can reach a body's copies of them.
+  void setScalars(const BodyDef& def);
+  void getScalars(BodyDef& def) const;
   void refreshWorldInertia();
 
   BodyType type_ = BodyType::Dynamic;
