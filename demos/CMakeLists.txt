@@ -1,15 +1,26 @@
+# The command-line parsing `tumble` and tumble-viewer share: CLI11 underneath, the project's
+# wording on top, and a flag per world setting from its field table.
+find_package(CLI11 REQUIRED)
+add_library(tumble_command_line STATIC
+  command_args.cpp
+  command_options.cpp
+  setting_flags.cpp
+)
+target_include_directories(tumble_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tumble_command_line PUBLIC tumble::engine CLI11::CLI11 PRIVATE tumble_options)
+
 add_executable(tumble
   tumble_cli.cpp
   csv_recorder.cpp
-  command_args.cpp
   output_files.cpp
   progress_bar.cpp
   run_command.cpp
   run_options.cpp
   scene_catalog.cpp
+  settings_table.cpp
   terminal_text.cpp
 )
-target_link_libraries(tumble PRIVATE tumble::engine tumble_options)
+target_link_libraries(tumble PRIVATE tumble::engine tumble_command_line tumble_options)
 # Built-in scenes are read from the source tree, so an edited .json runs without a rebuild.
 target_compile_definitions(tumble PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
@@ -91,9 +102,9 @@ add_executable(tumble-viewer
   viewer/script_report.cpp
   viewer/viewer_app.cpp
   viewer/viewer_options.cpp
-  command_args.cpp
   scene_catalog.cpp
   terminal_text.cpp
 )
-target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_options)
+target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_command_line
+                                            tumble_options)
 target_compile_definitions(tumble-viewer PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

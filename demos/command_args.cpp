@@ -1,7 +1,5 @@
 #include "command_args.h"
 
-#include <algorithm>
-
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -34,49 +32,6 @@ std::optional<double> finiteNumber(std::string_view text) {
     return std::nullopt;
   }
   return value;
-}
-
-OptionReader::OptionReader(std::string_view command, std::span<const OptionSpec> specs)
-    : command_(command), specs_(specs) {}
-
-std::string OptionReader::list() const {
-  std::string text;
-  for (const OptionSpec& spec : specs_) {
-    if (!text.empty()) text += ", ";
-    text += spec.name;
-    if (!spec.value.empty()) text += " " + std::string(spec.value);
-  }
-  return text;
-}
-
-std::string OptionReader::read(const std::vector<std::string>& args, std::size_t& i) {
-  const std::string& arg = args[i];
-  const auto spec = std::find_if(specs_.begin(), specs_.end(),
-                                 [&](const OptionSpec& s) { return s.name == arg; });
-  if (spec == specs_.end()) throw Error(arg + ": unknown option; " + command_ + " takes " + list());
-  std::string value;
-  if (!spec->value.empty()) {
-    // An option where the value should be means the value was left out, not that it is "--dt".
-    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
-      throw Error(arg + ": needs a value" +
-                  (i + 1 < args.size() ? " (got the option " + args[i + 1] + " instead)" : ""));
-    }
-    value = args[++i];
-  }
-  if (const auto [earlier, fresh] = given_.emplace(arg, value); !fresh && !spec->repeatable) {
-    throw Error(arg + ": given twice" +
-                (spec->value.empty() ? std::string() : " (" + earlier->second + ", then " + value + ")") +
-                "; give it once");
-  }
-  return value;
-}
-
-bool takeScene(const std::string& arg, std::string& scene, bool& haveScene) {
-  if (arg.rfind("--", 0) == 0) return false;
-  if (haveScene) throw Error("scene = " + arg + ": give only one scene (already have " + scene + ")");
-  scene = arg;
-  haveScene = true;
-  return true;
 }
 
 }  // namespace tumble::demos

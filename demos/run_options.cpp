@@ -1,7 +1,6 @@
 #include "run_options.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -15,19 +14,6 @@ namespace {
 
 // No run is meant to be longer; beyond it a typo (a time in milliseconds) is the likely cause.
 constexpr std::int64_t kMaxSteps = 1'000'000'000;
-
-// Every option takes a value; `value` is what the usage calls it.
-constexpr std::array<OptionSpec, 11> kOptions = {{{"--steps", "N"},
-                                                  {"--seconds", "T"},
-                                                  {"--dt", "DT"},
-                                                  {"--csv", "FILE"},
-                                                  {"--every", "K"},
-                                                  {"--png", "FILE"},
-                                                  {"--integrator", "NAME"},
-                                                  {"--solver", "NAME"},
-                                                  {"--substeps", "N"},
-                                                  {"--iterations", "N"},
-                                                  {"--threads", "N"}}};
 
 // Six significant digits: what a person typed reads back as typed ("1e-300", "0.01").
 std::string brief(double value) {
@@ -43,58 +29,46 @@ double positiveNumber(const std::string& flag, const std::string& text) {
   return *value;
 }
 
-template <typename Enum>
-Enum named(const std::string& flag, const std::string& text,
-           std::optional<Enum> (*lookup)(std::string_view), const char* choices) {
-  if (const auto value = lookup(text)) return *value;
-  badValue(flag, text, std::string("unknown; use ") + choices);
-}
-
 }  // namespace
 
-RunOptions parseRunOptions(const std::vector<std::string>& args) {
+void describeRunOptions(CommandOptions& options) {
+  options.positional("SCENE", "a built-in scene's name (see tumble list) or a path to a .json scene file",
+                     true);
+  options.option("--steps", "N", "run N steps (0 or more)");
+  options.option("--seconds", "T", "run round(T / dt) steps; without either, the scene's duration");
+  options.option("--dt", "DT", "the step, s (replaces the scene's dt; greater than 0, at most 1)");
+  options.option("--csv", "FILE", "write a row per body and step to FILE");
+  options.option("--every", "K", "a CSV row per body every K steps (default 1)");
+  options.option("--png", "FILE", "render the final frame offscreen (needs a display, e.g. Xvfb)");
+  addSettingFlags(options);
+}
+
+RunOptions readRunOptions(const CommandOptions& command) {
   RunOptions options;
-  bool haveScene = false;
-  OptionReader reader("tumble run", kOptions);
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (takeScene(arg, options.scene, haveScene)) continue;
-    const std::string value = reader.read(args, i);
-    if (arg == "--steps") options.steps = wholeNumber(arg, value, 0, kMaxSteps);
-    else if (arg == "--seconds") options.seconds = positiveNumber(arg, value);
-    else if (arg == "--csv") options.csvFile = value;
-    else if (arg == "--png") options.pngFile = value;
-    else if (arg == "--every") options.every = wholeNumber(arg, value, 1, kMaxSteps);
-    else if (arg == "--dt") {
-      options.dt = positiveNumber(arg, value);
-      if (*options.dt > kMaxTimeStep) {
-        badValue(arg, value, "must be at most " + std::to_string(kMaxTimeStep) + " s");
-      }
-    } else if (arg == "--integrator") {
-      options.integrator = named(arg, value, integratorFromName,
-                                 "tutorial, implicit_gyroscopic, symplectic2 or symplectic4");
-    } else if (arg == "--solver") {
-      options.solver = named(arg, value, solverFromName, "sequential_impulse or soft_step");
-    } else if (arg == "--substeps") {
-      options.substeps = static_cast<int>(wholeNumber(arg, value, 1, kMaxSubsteps));
-    } else if (arg == "--iterations") {
-      options.iterations = static_cast<int>(wholeNumber(arg, value, 1, 1000));
-    } else if (arg == "--threads") {
-      options.threads = static_cast<int>(wholeNumber(arg, value, 0, collision::kMaxThreads));
+  if (const auto scene = command.positionalWord()) {
+    options.scene = *scene;
+  } else {
+    throw Error("scene: missing (tumble run SCENE ...; tumble list shows them)");
+  }
+  if (const auto text = command.value("--steps")) options.steps = wholeNumber("--steps", *text, 0, kMaxSteps);
+  if (const auto text = command.value("--seconds")) options.seconds = positiveNumber("--seconds", *text);
+  if (const auto text = command.value("--csv")) options.csvFile = *text;
+  if (const auto text = command.value("--png")) options.pngFile = *text;
+  if (const auto text = command.value("--every")) options.every = wholeNumber("--every", *text, 1, kMaxSteps);
+  if (const auto text = command.value("--dt")) {
+    options.dt = positiveNumber("--dt", *text);
+    if (*options.dt > kMaxTimeStep) {
+      badValue("--dt", *text, "must be at most " + std::to_string(kMaxTimeStep) + " s");
     }
   }
-  if (!haveScene) throw Error("scene: missing (tumble run SCENE ...; tumble list shows them)");
+  options.settings = settingOverrides(command);
   if (options.steps && options.seconds) throw Error("--steps, --seconds: give at most one of them");
   return options;
 }
 
 Scene applyOverrides(Scene scene, const RunOptions& options) {
   if (options.dt) scene.dt = *options.dt;
-  if (options.integrator) scene.settings.angularIntegrator = *options.integrator;
-  if (options.solver) scene.settings.contactSolver = *options.solver;
-  if (options.substeps) scene.settings.substeps = *options.substeps;
-  if (options.iterations) scene.settings.iterations = *options.iterations;
-  if (options.threads) scene.settings.threads = *options.threads;
+  for (const SettingOverride& change : options.settings) change(scene.settings);
   return scene;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "command_options.h"
+#include "setting_flags.h"
 #include "tumble/scene.h"
 
 namespace tumble::demos {
@@ -17,20 +19,18 @@ struct RunOptions {
   std::optional<std::string> csvFile;  ///< --csv FILE
   std::int64_t every = 1;              ///< --every K: CSV rows every K steps
   std::optional<double> dt;            ///< --dt DT, s
-  std::optional<AngularIntegrator> integrator;
-  std::optional<ContactSolver> solver;
-  std::optional<int> substeps;
-  std::optional<int> iterations;
-  std::optional<int> threads;          ///< --threads N: 0 every core, 1 none (same states)
   std::optional<std::string> pngFile;  ///< --png FILE: the final frame, rendered offscreen
+  /// --substeps N, --solver NAME, ...: one flag per world setting (setting_flags.h)
+  std::vector<SettingOverride> settings;
 };
 
-/// Parses the arguments after "run"; throws tumble::Error naming the option and value. An
-/// unknown option, an option given twice, and an option followed by another option instead of
-/// its value are refused too.
-RunOptions parseRunOptions(const std::vector<std::string>& args);
+/// Declares the options `tumble run` takes, for parsing and for --help.
+void describeRunOptions(CommandOptions& command);
 
-/// The scene with the command line's overrides applied (dt, integrator, solver, ...).
+/// What the parsed `command` asks for; throws tumble::Error naming the option and value.
+RunOptions readRunOptions(const CommandOptions& command);
+
+/// The scene with the command line's overrides applied (dt and the world settings).
 Scene applyOverrides(Scene scene, const RunOptions& options);
 
 /// How many steps the run takes: --steps, or --seconds (or the scene's duration) over dt. More

@@ -1,9 +1,8 @@
 // tumble: runs a scene headless and prints what happened.
 //
-//   tumble run SCENE [--steps N | --seconds T] [--csv FILE] [--every K] [--dt DT]
-//                    [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]
-//                    [--threads N]
+//   tumble run SCENE [options]      tumble run --help lists them, a flag per world setting too
 //   tumble list
+//   tumble settings [--markdown]
 //
 // Exit status: 0 done, 1 the run failed part-way (a step the world refused, a CSV write error),
 // 2 bad arguments, a bad scene file or an output file that cannot be written.
@@ -14,28 +13,23 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "command_options.h"
 #include "run_command.h"
 #include "run_options.h"
 #include "scene_catalog.h"
+#include "settings_table.h"
 #include "terminal_text.h"
 #include "tumble/scene.h"
 
 namespace {
 
+using tumble::demos::CommandOptions;
 using tumble::demos::printable;
 
-constexpr const char* kUsage =
-    "usage: tumble run SCENE [--steps N | --seconds T] [--csv FILE] [--every K] [--dt DT]\n"
-    "                  [--integrator NAME] [--solver NAME] [--substeps N] [--iterations N]\n"
-    "                  [--threads N] [--png FILE]\n"
-    "       tumble list\n"
-    "SCENE is a built-in scene's name (see tumble list) or a path to a .json scene file.\n"
-    "integrators: tutorial, implicit_gyroscopic, symplectic2, symplectic4\n"
-    "solvers: sequential_impulse, soft_step\n";
-
-int listScenes() {
+int listScenes(CommandOptions&) {
   int status = 0;
   for (const auto& file : tumble::demos::builtinSceneFiles()) {
     try {
@@ -50,31 +44,81 @@ int listScenes() {
   return status;
 }
 
+void describeSettings(CommandOptions& command) {
+  command.toggle("--markdown", "print the table as Markdown, as docs/api.md holds it");
+}
+
+int printSettings(CommandOptions& command) {
+  const std::string table =
+      command.value("--markdown") ? tumble::demos::settingsMarkdown() : tumble::demos::settingsText();
+  std::fputs(table.c_str(), stdout);
+  return 0;
+}
+
+int runScene(CommandOptions& command) {
+  return tumble::demos::runScene(tumble::demos::readRunOptions(command));
+}
+
+// A command is one entry here: its name, what --help says of it, its options and what it does.
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  void (*describe)(CommandOptions&);
+  int (*run)(CommandOptions&);
+};
+
+constexpr Command kCommands[] = {
+    {"run", "runs a scene headless and prints what happened", tumble::demos::describeRunOptions, runScene},
+    {"list", "lists the built-in scenes", nullptr, listScenes},
+    {"settings", "lists the world settings: key, unit, range, default, meaning", describeSettings,
+     printSettings},
+};
+
+std::string commandName(const Command& command) { return "tumble " + std::string(command.name); }
+
+std::string usage() {
+  std::string text;
+  for (const Command& entry : kCommands) {
+    CommandOptions command(commandName(entry), std::string(entry.summary));
+    if (entry.describe) entry.describe(command);
+    const std::string line = command.usage();
+    text += text.empty() ? line : "       " + line.substr(std::string_view("usage: ").size());
+    text += "\n";
+  }
+  text += "SCENE is a built-in scene's name (see tumble list) or a path to a .json scene file.\n"
+          "commands:\n";
+  for (const Command& entry : kCommands) {
+    text += "  " + std::string(entry.name) + std::string(10 - entry.name.size(), ' ') +
+            std::string(entry.summary) + "\n";
+  }
+  text += "tumble COMMAND --help lists the options of a command.\n";
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty() || (args[0] == "run" && args.size() == 1)) {
-      std::fputs(kUsage, stderr);
+      std::fputs(usage().c_str(), stderr);
       return 2;
     }
     if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-      std::fputs(kUsage, stdout);
+      std::fputs(usage().c_str(), stdout);
       return 0;
     }
-    if (args[0] == "list") {
-      if (args.size() > 1) {
-        std::fprintf(stderr, "tumble: list: takes no arguments, got %s\n", printable(args[1]).c_str());
-        return 2;
+    for (const Command& entry : kCommands) {
+      if (args[0] != entry.name) continue;
+      CommandOptions command(commandName(entry), std::string(entry.summary));
+      if (entry.describe) entry.describe(command);
+      if (!command.parse(std::vector<std::string>(args.begin() + 1, args.end()))) {
+        std::fputs(command.help().c_str(), stdout);
+        return 0;
       }
-      return listScenes();
+      return entry.run(command);
     }
-    if (args[0] == "run") {
-      const std::vector<std::string> rest(args.begin() + 1, args.end());
-      return tumble::demos::runScene(tumble::demos::parseRunOptions(rest));
-    }
-    std::fprintf(stderr, "tumble: %s: unknown command\n%s", printable(args[0]).c_str(), kUsage);
+    std::fprintf(stderr, "tumble: %s: unknown command\n%s", printable(args[0]).c_str(), usage().c_str());
     return 2;
   } catch (const tumble::Error& e) {
     std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());

@@ -18,12 +18,15 @@
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs(tumble::viewer::kViewerUsage, stdout);
-    return 0;
-  }
   try {
-    const tumble::viewer::ViewerOptions options = tumble::viewer::parseViewerOptions(args);
+    tumble::demos::CommandOptions command(
+        "tumble-viewer", "Watch a scene, push and grab its bodies, change its settings as it runs.");
+    tumble::viewer::describeViewerOptions(command);
+    if (!command.parse(args)) {
+      std::fputs(command.help().c_str(), stdout);
+      return 0;
+    }
+    const tumble::viewer::ViewerOptions options = tumble::viewer::readViewerOptions(command);
     if (!tumble::viewer::displayAvailable()) {
       std::fprintf(stderr, "tumble-viewer: %s; without one, `tumble run %s` runs the scene headless\n",
                    tumble::viewer::noDisplayMessage().c_str(), options.scene.c_str());

@@ -1,33 +1,15 @@
 #include "viewer_options.h"
 
 #include <algorithm>
-#include <array>
 
-#include "../command_args.h"
+#include "command_args.h"
 #include "tumble/error.h"
 
 namespace tumble::viewer {
 
-const char* const kViewerUsage =
-    "usage: tumble-viewer [SCENE] [--width W] [--height H] [--no-panel] [--draw LIST]\n"
-    "                     [--frames N [--screenshot FILE.png] [--click X,Y@FRAME]...]\n"
-    "SCENE is a built-in scene's name (default tutorial) or a path to a .json scene file.\n"
-    "--frames N runs N frames of one physics step each and exits; --screenshot writes the last\n"
-    "frame as a PNG; --click pushes the body under pixel X,Y (from the top-left) before step\n"
-    "FRAME, as a left click does, and prints what it hit. --draw turns overlays on from the\n"
-    "start: a comma-separated list of contacts, aabbs, velocities, angular, com.\n";
-
 namespace {
 
 using demos::badValue;
-
-constexpr std::array<demos::OptionSpec, 7> kOptions = {{{"--width", "W"},
-                                                        {"--height", "H"},
-                                                        {"--no-panel", ""},
-                                                        {"--draw", "LIST"},
-                                                        {"--frames", "N"},
-                                                        {"--screenshot", "FILE.png"},
-                                                        {"--click", "X,Y@FRAME", true}}};
 
 // The viewer's sizes and counts are ints; bounds within int's range keep the narrowing exact.
 int wholeNumber(const std::string& flag, std::string_view text, int low, int high) {
@@ -72,22 +54,34 @@ DebugToggles parseOverlays(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
-ViewerOptions parseViewerOptions(const std::vector<std::string>& args) {
+void describeViewerOptions(demos::CommandOptions& options) {
+  options.positional("SCENE", "a built-in scene's name (default tutorial) or a path to a .json scene file",
+                     false);
+  options.option("--width", "W", "window width, pixels (64 to 8192)");
+  options.option("--height", "H", "window height, pixels (64 to 8192)");
+  options.toggle("--no-panel", "hide the panel");
+  options.option("--draw", "LIST", "overlays on from the start: a comma-separated list of contacts, aabbs, "
+                                   "velocities, angular, com");
+  options.option("--frames", "N", "run N frames of one physics step each, then exit");
+  options.option("--screenshot", "FILE.png", "write the last frame as a PNG (needs --frames)");
+  options.option("--click", "X,Y@FRAME",
+                 "push the body under pixel X,Y (from the top-left) before step FRAME, as a left click "
+                 "does, and print what it hit (needs --frames)",
+                 true);
+}
+
+ViewerOptions readViewerOptions(const demos::CommandOptions& command) {
   ViewerOptions options;
-  bool haveScene = false;
-  demos::OptionReader reader("tumble-viewer", kOptions);
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (demos::takeScene(arg, options.scene, haveScene)) continue;
-    const std::string value = reader.read(args, i);
-    if (arg == "--no-panel") options.panel = false;
-    else if (arg == "--width") options.width = wholeNumber(arg, value, 64, 8192);
-    else if (arg == "--height") options.height = wholeNumber(arg, value, 64, 8192);
-    else if (arg == "--frames") options.frames = wholeNumber(arg, value, 1, 1'000'000'000);
-    else if (arg == "--screenshot") options.screenshot = value;
-    else if (arg == "--click") options.clicks.push_back(parseClick(arg, value));
-    else if (arg == "--draw") options.draw = parseOverlays(arg, value);
+  if (const auto scene = command.positionalWord()) options.scene = *scene;
+  if (command.value("--no-panel")) options.panel = false;
+  if (const auto text = command.value("--width")) options.width = wholeNumber("--width", *text, 64, 8192);
+  if (const auto text = command.value("--height")) options.height = wholeNumber("--height", *text, 64, 8192);
+  if (const auto text = command.value("--frames")) {
+    options.frames = wholeNumber("--frames", *text, 1, 1'000'000'000);
   }
+  if (const auto text = command.value("--screenshot")) options.screenshot = *text;
+  for (const std::string& text : command.values("--click")) options.clicks.push_back(parseClick("--click", text));
+  if (const auto text = command.value("--draw")) options.draw = parseOverlays("--draw", *text);
   if (!options.frames && (options.screenshot || !options.clicks.empty())) {
     throw Error("--screenshot, --click: need --frames N (they belong to a scripted run)");
   }

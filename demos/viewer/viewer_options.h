@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "command_options.h"
 #include "debug_lines.h"
 
 namespace tumble::viewer {
@@ -28,9 +29,10 @@ struct ViewerOptions {
   DebugToggles draw;                       ///< --draw contacts,aabbs,velocities,angular,com
 };
 
-/// Throws tumble::Error naming the option and value.
-ViewerOptions parseViewerOptions(const std::vector<std::string>& args);
+/// Declares the options tumble-viewer takes, for parsing and for --help.
+void describeViewerOptions(demos::CommandOptions& command);
 
-extern const char* const kViewerUsage;
+/// What the parsed `command` asks for; throws tumble::Error naming the option and value.
+ViewerOptions readViewerOptions(const demos::CommandOptions& command);
 
 }  // namespace tumble::viewer

@@ -8,12 +8,15 @@ tumble_test_suite(tumble_scene_tests
   scene_round_trip_test.cpp
   scene_tutorial_test.cpp
   cli_terminal_text_test.cpp
+  settings_doc_test.cpp
+  ${PROJECT_SOURCE_DIR}/demos/settings_table.cpp
   ${PROJECT_SOURCE_DIR}/demos/terminal_text.cpp
 )
 target_include_directories(tumble_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
   ${PROJECT_SOURCE_DIR}/demos)
 target_compile_definitions(tumble_scene_tests PRIVATE
-  TUMBLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/demos/scenes")
+  TUMBLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/demos/scenes"
+  TUMBLE_API_DOC="${PROJECT_SOURCE_DIR}/docs/api.md")
 # The command-line tests run the real executable, so they exist only where it is built.
 if(TARGET tumble)
   target_sources(tumble_scene_tests PRIVATE scene_cli_test.cpp)

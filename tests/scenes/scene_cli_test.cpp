@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "builtin_scenes.h"
+#include "settings_table.h"
 
 namespace tumble {
 namespace {
@@ -152,6 +153,29 @@ TEST(SceneCli, ListsEveryBuiltinScene) {
   for (const char* name : testing::kBuiltinScenes) {
     EXPECT_NE(result.out.find(std::string(name) + " "), std::string::npos) << name;
   }
+}
+
+// The table docs/api.md holds (settings_doc_test.cpp compares the two) comes from the program.
+TEST(SceneCli, SettingsPrintsTheFieldTable) {
+  const Result result = runCli("settings --markdown");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, demos::settingsMarkdown());
+  const Result text = runCli("settings");
+  EXPECT_NE(text.out.find("contact_hertz"), std::string::npos) << text.out;
+}
+
+// Each world setting has a flag, named after its key, and --help lists it.
+TEST(SceneCli, EveryWorldSettingHasAFlag) {
+  const Result help = runCli("run --help");
+  EXPECT_EQ(help.status, 0) << help.err;
+  for (const char* flag : {"--contact-hertz X", "--splitting-axes A,B,C", "--gravity X,Y,Z", "--sleeping BOOL"}) {
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag << "\n" << help.out;
+  }
+  const Result run = runCli("run tower --steps 3 --solver sequential_impulse --baumgarte 0.3 --gravity 0,-1.62,0");
+  EXPECT_EQ(run.status, 0) << run.err;
+  const Result bad = runCli("run tower --baumgarte 2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--baumgarte = 2: must lie in [0, 1]"), std::string::npos) << bad.err;
 }
 
 TEST(SceneCli, WithoutAScenePrintsUsage) {
