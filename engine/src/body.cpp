@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "tumble/error.h"
 #include "field_checks.h"
 #include "tumble/body_def_fields.h"
+#include "tumble/error.h"
 #include "tumble/internal/validation.h"
 
 namespace tumble {

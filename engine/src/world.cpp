@@ -11,9 +11,9 @@
 
 #include "contact_solver.h"
 #include "field_checks.h"
-#include "tumble/world_settings_fields.h"
 #include "tumble/error.h"
 #include "tumble/internal/validation.h"
+#include "tumble/world_settings_fields.h"
 
 namespace tumble {
 

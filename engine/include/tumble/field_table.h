@@ -87,7 +87,7 @@ constexpr void forEachField(const Table& table, Visit&& visit) {
 /// "must lie in [0, 1]", "must be a whole number from 1 to 1000" (`whole` for integer fields).
 std::string rangeRequirement(const Range& range, bool whole);
 
-/// The range as a docs table shows it: "> 0", "≥ 0", "[0, 1]", "1 to 1000", "any".
+/// The range as a docs table shows it: "> 0", ">= 0", "[0, 1]", "1 to 1000", "any".
 std::string rangeSummary(const Range& range, bool whole);
 
 }  // namespace tumble
