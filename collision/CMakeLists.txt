@@ -17,7 +17,6 @@ add_library(tumble_collision
   src/ray_cast.cpp
   src/separation_bound.cpp
   src/shape.cpp
-  src/support_feature.cpp
   src/validation.cpp
   src/workers.cpp
 )

@@ -20,13 +20,15 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <variant>
+#include <stdexcept>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include "shapes/shape_dispatch.h"
 
 namespace tumble::collision::detail {
 
@@ -53,31 +55,26 @@ public:
   bool isCone;
 };
 
-FclShapePtr makeFclShape(const Shape& shape) {
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    return std::make_shared<FclShape>(std::make_shared<fcl::Sphered>(s->radius), false);
+FclShapePtr makeFclShape(const FclGeometryKey& key) {
+  const auto& p = key.parameters;
+  switch (key.primitive) {
+    case FclGeometryKey::Primitive::Sphere:
+      return std::make_shared<FclShape>(std::make_shared<fcl::Sphered>(p[0]), false);
+    case FclGeometryKey::Primitive::Box:
+      return std::make_shared<FclShape>(std::make_shared<fcl::Boxd>(p[0], p[1], p[2]), false);
+    case FclGeometryKey::Primitive::Cone:
+      return std::make_shared<FclShape>(std::make_shared<fcl::Coned>(p[0], p[1]), true);
   }
-  if (const auto* b = std::get_if<Box>(&shape)) {
-    // FCL boxes take full edge lengths.
-    return std::make_shared<FclShape>(std::make_shared<fcl::Boxd>(2.0 * b->halfExtents), false);
-  }
-  const auto& c = std::get<Cone>(shape);
-  return std::make_shared<FclShape>(std::make_shared<fcl::Coned>(c.radius, c.height), true);
+  throw std::logic_error("makeFclShape: unknown FCL primitive");
 }
 
+FclShapePtr makeFclShape(const Shape& shape) { return makeFclShape(fclGeometryKey(shape)); }
+
 FclShapePtr FclShapeCache::get(const Shape& shape) {
-  std::tuple<std::size_t, double, double, double> key{shape.index(), 0.0, 0.0, 0.0};
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    std::get<1>(key) = s->radius;
-  } else if (const auto* b = std::get_if<Box>(&shape)) {
-    key = {shape.index(), b->halfExtents.x(), b->halfExtents.y(), b->halfExtents.z()};
-  } else {
-    const auto& c = std::get<Cone>(shape);
-    key = {shape.index(), c.radius, c.height, 0.0};
-  }
+  const FclGeometryKey key = fclGeometryKey(shape);
   auto [it, inserted] = m_shapes.try_emplace(key);
   if (inserted) {
-    it->second = makeFclShape(shape);
+    it->second = makeFclShape(key);
   }
   return it->second;
 }

@@ -6,8 +6,9 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <tuple>
 #include <vector>
+
+#include "shapes/shape_kind.h"
 
 #include "tumble/collision/aabb.h"
 #include "tumble/collision/manifold.h"
@@ -19,6 +20,8 @@ namespace tumble::collision::detail {
 class FclShape;
 using FclShapePtr = std::shared_ptr<const FclShape>;
 
+/// FCL's geometry for the primitive `key` names (each shape's file gives its key).
+FclShapePtr makeFclShape(const FclGeometryKey& key);
 FclShapePtr makeFclShape(const Shape& shape);
 
 /// Hands out one FCL geometry per distinct shape, so a thousand equal boxes share one.
@@ -27,7 +30,7 @@ public:
   FclShapePtr get(const Shape& shape);
 
 private:
-  std::map<std::tuple<std::size_t, double, double, double>, FclShapePtr> m_shapes;
+  std::map<FclGeometryKey, FclShapePtr> m_shapes;
 };
 
 /// FCL's answer for one pair, turned into Tumble's convention.

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shapes/shape_dispatch.h"
 #include "support_feature.h"
 
 namespace tumble::collision::detail {
 namespace {
 
 /// Clipping a convex n-gon by a convex m-gon gives at most n + m vertices.
-constexpr std::size_t kMaxClipped = 2 * kConeRimPoints + 4;
+constexpr std::size_t kMaxClipped = 2 * kMaxFeatureVertices + 4;
 
 struct PointList {
   std::array<Vec3, kMaxClipped> v{};

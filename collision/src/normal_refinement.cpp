@@ -1,46 +1,13 @@
 #include "normal_refinement.h"
 
-#include "tumble/collision/manifold.h"
-
 #include <array>
 #include <cmath>
 #include <limits>
-#include <variant>
+
+#include "shapes/shape_dispatch.h"
+#include "tumble/collision/manifold.h"
 
 namespace tumble::collision::detail {
-namespace {
-
-/// max over the shape of direction . x, world.
-double supportDistance(const Shape& shape, const Pose& pose, const Vec3& direction) {
-  const Vec3 local = pose.orientation.conjugate() * direction;
-  double reach = 0.0;
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    reach = s->radius * local.norm();
-  } else if (const auto* box = std::get_if<Box>(&shape)) {
-    reach = box->halfExtents.dot(local.cwiseAbs());
-  } else {
-    const auto& cone = std::get<Cone>(shape);
-    const double apex = 0.5 * cone.height * local.y();
-    const double rim = -0.5 * cone.height * local.y() + cone.radius * std::hypot(local.x(), local.z());
-    reach = std::max(apex, rim);
-  }
-  return direction.dot(pose.position) + reach;
-}
-
-/// The shape's face directions in world: a box's three axes, a cone's axis; none for a sphere.
-std::size_t faceAxes(const Shape& shape, const Pose& pose, std::array<Vec3, 3>& out) {
-  if (std::holds_alternative<Box>(shape)) {
-    for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = pose.orientation * Vec3::Unit(i);
-    return 3;
-  }
-  if (std::holds_alternative<Cone>(shape)) {
-    out[0] = pose.orientation * Vec3::UnitY();
-    return 1;
-  }
-  return 0;
-}
-
-}  // namespace
 
 double overlapAlong(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
                     const Vec3& normal) {
@@ -91,7 +58,7 @@ FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const
   Vec3 bestNormal = contact.normal;
   std::array<Vec3, 3> axes;
   for (int side = 0; side < 2; ++side) {
-    const std::size_t count = side == 0 ? faceAxes(a, poseA, axes) : faceAxes(b, poseB, axes);
+    const std::size_t count = side == 0 ? faceDirections(a, poseA, axes) : faceDirections(b, poseB, axes);
     for (std::size_t i = 0; i < count; ++i) {
       for (const double sign : {1.0, -1.0}) {
         const Vec3 n = sign * axes[i];
@@ -109,9 +76,9 @@ FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const
     contact.depth = best;
     return contact;
   }
-  // On a cone's slant, rim or apex MPR's direction is only a start: polish it (box and sphere
-  // pairs have exact answers from FCL already).
-  if (std::holds_alternative<Cone>(a) || std::holds_alternative<Cone>(b)) {
+  // On a cone's slant, rim or apex MPR's direction is only a start: polish it (each shape's file
+  // says whether it needs that; box and sphere pairs have exact answers from FCL already).
+  if (needsNormalPolish(a) || needsNormalPolish(b)) {
     double overlap = 0.0;
     const Vec3 n = leastOverlapNear(a, poseA, b, poseB, contact.normal, overlap);
     if (overlap <= contact.depth + tolerance) {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <variant>
 
+#include "shapes/shape_dispatch.h"
 #include "tumble/collision/collision_world.h"
 
 namespace tumble::collision::detail {
@@ -17,16 +17,8 @@ void CacheGeometry::place(const Pose& local, const Pose& world) {
 }
 
 void CacheGeometry::measure(const Shape& shape) {
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    reach = size = s->radius;
-  } else if (const auto* b = std::get_if<Box>(&shape)) {
-    reach = b->halfExtents.norm();
-    size = b->halfExtents.minCoeff();
-  } else {
-    const auto& c = std::get<Cone>(shape);
-    reach = std::hypot(c.radius, 0.5 * c.height);
-    size = std::min(c.radius, 0.5 * c.height);
-  }
+  reach = shapeReach(shape);
+  size = shapeSize(shape);
 }
 
 double pairCacheTolerance(double sizeA, double sizeB, double margin) {

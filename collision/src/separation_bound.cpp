@@ -3,22 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <variant>
+
+#include "shapes/shape_dispatch.h"
 
 namespace tumble::collision::detail {
 namespace {
-
-/// The shape's bounding box in its own frame: the shape itself for a box.
-Vec3 boundingHalfExtents(const Shape& shape) {
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    return Vec3::Constant(s->radius);
-  }
-  if (const auto* b = std::get_if<Box>(&shape)) {
-    return b->halfExtents;
-  }
-  const auto& c = std::get<Cone>(shape);
-  return Vec3(c.radius, 0.5 * c.height, c.radius);
-}
 
 /// m: the distance from `point` to the box (0 inside it).
 double pointBoxDistance(const Vec3& point, const Vec3& halfExtents, const Pose& pose) {
@@ -34,8 +23,8 @@ double boxGap(const Vec3& ea, const Pose& pa, const Vec3& eb, const Pose& pb) {
   const Vec3 centres = pb.position - pa.position;
   double widest = -std::numeric_limits<double>::infinity();
   auto along = [&](const Vec3& axis) {
-    const double radiusA = (ra.transpose() * axis).cwiseAbs().dot(ea);
-    const double radiusB = (rb.transpose() * axis).cwiseAbs().dot(eb);
+    const double radiusA = ShapeKind<Box>::supportReach(Box{ea}, ra.transpose() * axis);
+    const double radiusB = ShapeKind<Box>::supportReach(Box{eb}, rb.transpose() * axis);
     widest = std::max(widest, std::abs(axis.dot(centres)) - radiusA - radiusB);
   };
   for (int i = 0; i < 3; ++i) {
@@ -58,18 +47,21 @@ double boxGap(const Vec3& ea, const Pose& pa, const Vec3& eb, const Pose& pb) {
 }  // namespace
 
 double separationLowerBound(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB) {
-  const auto* sphereA = std::get_if<Sphere>(&a);
-  const auto* sphereB = std::get_if<Sphere>(&b);
-  if (sphereA != nullptr && sphereB != nullptr) {
-    return (poseB.position - poseA.position).norm() - sphereA->radius - sphereB->radius;
+  // A ball's bound is exact; any other shape stands in as its bounding box.
+  const BoundingVolume boundA = boundingVolume(a);
+  const BoundingVolume boundB = boundingVolume(b);
+  const Vec3& extentsA = boundA.halfExtents;
+  const Vec3& extentsB = boundB.halfExtents;
+  if (boundA.isBall && boundB.isBall) {
+    return (poseB.position - poseA.position).norm() - extentsA.x() - extentsB.x();
   }
-  if (sphereA != nullptr) {
-    return pointBoxDistance(poseA.position, boundingHalfExtents(b), poseB) - sphereA->radius;
+  if (boundA.isBall) {
+    return pointBoxDistance(poseA.position, extentsB, poseB) - extentsA.x();
   }
-  if (sphereB != nullptr) {
-    return pointBoxDistance(poseB.position, boundingHalfExtents(a), poseA) - sphereB->radius;
+  if (boundB.isBall) {
+    return pointBoxDistance(poseB.position, extentsA, poseA) - extentsB.x();
   }
-  return boxGap(boundingHalfExtents(a), poseA, boundingHalfExtents(b), poseB);
+  return boxGap(extentsA, poseA, extentsB, poseB);
 }
 
 }  // namespace tumble::collision::detail

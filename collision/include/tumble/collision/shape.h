@@ -4,6 +4,8 @@
 // Frames: every shape's own frame is centred on its bounding box. A cone's axis is local +y with
 // the apex up at +height/2 and the base disc at -height/2, so its centroid is at -height/4.
 
+#include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "tumble/math.h"
@@ -28,6 +30,24 @@ struct Cone {
 
 /// Any shape Tumble collides, held by value; sizes are checked by `validate`, not on assignment.
 using Shape = std::variant<Sphere, Box, Cone>;
+
+namespace detail {
+/// One callable whose overloads are the handlers' call operators: what visitShape visits with.
+template <class... Handlers>
+struct Overloaded : Handlers... {
+  using Handlers::operator()...;  ///< every handler's call operator, side by side
+};
+}  // namespace detail
+
+/// Calls the handler that takes the shape's own alternative (`const Sphere&`, `const Box&` or
+/// `const Cone&`) and returns what it returns; one generic handler (`const auto&`) may serve all.
+/// It is the one way the libraries branch on a shape's kind, so that a new alternative is a
+/// compile error wherever it is not yet handled.
+template <class... Handlers>
+decltype(auto) visitShape(const Shape& shape, Handlers&&... handlers) {
+  return std::visit(detail::Overloaded<std::remove_cvref_t<Handlers>...>{std::forward<Handlers>(handlers)...},
+                    shape);
+}
 
 /// m: the largest accepted radius, height or half extent. libccd's penetration search stops
 /// converging for shapes far larger than this (a 1e9 m cone misses plain overlaps).
