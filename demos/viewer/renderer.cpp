@@ -100,9 +100,6 @@ struct GpuMesh {
   GpuMesh& operator=(const GpuMesh&) = delete;
 };
 
-// Indexed by the Shape variant's alternative: sphere, box, cone.
-constexpr std::size_t kSphere = 0, kBox = 1, kCone = 2;
-
 }  // namespace
 
 struct Renderer::Resources {
@@ -129,8 +126,11 @@ struct Renderer::Resources {
     glDeleteBuffers(1, &lineVbo);
     glDeleteVertexArrays(1, &lineVao);
   }
-  const GpuMesh& mesh(std::size_t kind) const {
-    return kind == kSphere ? sphere : kind == kBox ? box : cone;
+  const GpuMesh& mesh(const collision::Shape& shape) const {
+    return collision::visitShape(
+        shape, [&](const collision::Sphere&) -> const GpuMesh& { return sphere; },
+        [&](const collision::Box&) -> const GpuMesh& { return box; },
+        [&](const collision::Cone&) -> const GpuMesh& { return cone; });
   }
 };
 
@@ -172,7 +172,7 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const DebugLi
     shader.set("uNormalMatrix", Eigen::Matrix3f(normalMatrix.cast<float>()));
     shader.set("uColour", bodyColour(body, i));
     shader.set("uGrid", body.type() == BodyType::Static ? 1.0f : 0.0f);
-    const GpuMesh& mesh = gl_->mesh(body.shape().index());
+    const GpuMesh& mesh = gl_->mesh(body.shape());
     glBindVertexArray(mesh.vao);
     glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
   }

@@ -94,10 +94,10 @@ MeshData unitCone(int slices) {
 }
 
 Vec3 meshScale(const collision::Shape& shape) {
-  if (const auto* s = std::get_if<collision::Sphere>(&shape)) return Vec3::Constant(s->radius);
-  if (const auto* b = std::get_if<collision::Box>(&shape)) return b->halfExtents;
-  const auto& c = std::get<collision::Cone>(shape);
-  return Vec3(c.radius, c.height, c.radius);
+  return collision::visitShape(
+      shape, [](const collision::Sphere& s) -> Vec3 { return Vec3::Constant(s.radius); },
+      [](const collision::Box& b) -> Vec3 { return b.halfExtents; },
+      [](const collision::Cone& c) -> Vec3 { return Vec3(c.radius, c.height, c.radius); });
 }
 
 }  // namespace tumble::viewer

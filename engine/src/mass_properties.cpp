@@ -41,21 +41,30 @@ void requireMomentsInRange(const Vec3& moments, const std::string& field, double
   }
 }
 
-MassProperties formulaFor(const collision::Shape& shape, MassDistribution distribution,
-                          double mass) {
-  if (const auto* sphere = std::get_if<collision::Sphere>(&shape)) {
-    return distribution == MassDistribution::ThinShell ? hollowSphereMass(mass, sphere->radius)
-                                                       : solidSphereMass(mass, sphere->radius);
-  }
+// Only a sphere can be a thin shell; every other shape's formula is a solid's.
+void requireSolid(const collision::Shape& shape, MassDistribution distribution) {
   if (distribution == MassDistribution::ThinShell) {
     throw Error(std::string("mass_distribution = thin_shell: only a sphere can be a thin shell, not a ") +
                 collision::shapeName(shape));
   }
-  if (const auto* box = std::get_if<collision::Box>(&shape)) {
-    return solidCuboidMass(mass, box->halfExtents);
-  }
-  const auto& cone = std::get<collision::Cone>(shape);
-  return solidConeMass(mass, cone.radius, cone.height);
+}
+
+MassProperties formulaFor(const collision::Shape& shape, MassDistribution distribution,
+                          double mass) {
+  return collision::visitShape(
+      shape,
+      [&](const collision::Sphere& sphere) {
+        return distribution == MassDistribution::ThinShell ? hollowSphereMass(mass, sphere.radius)
+                                                           : solidSphereMass(mass, sphere.radius);
+      },
+      [&](const collision::Box& box) {
+        requireSolid(shape, distribution);
+        return solidCuboidMass(mass, box.halfExtents);
+      },
+      [&](const collision::Cone& cone) {
+        requireSolid(shape, distribution);
+        return solidConeMass(mass, cone.radius, cone.height);
+      });
 }
 
 // The one path both entry points take, so that a density is blamed for the mass it implies.
