@@ -40,6 +40,8 @@ void describeExport(CommandOptions& command) {
 }
 
 int exportScenes(CommandOptions& command) {
+  if (!command.positionalWord() || command.positionalWord()->empty())
+    throw tumble::Error("export-scenes: takes one folder, e.g. tumble export-scenes demos/scenes");
   for (const std::string& file : tumble::catalog::exportScenes(*command.positionalWord()))
     std::printf("wrote %s\n", printable(file).c_str());
   return 0;
