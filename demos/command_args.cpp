@@ -17,7 +17,8 @@ std::int64_t wholeNumber(std::string_view flag, std::string_view text, std::int6
   std::int64_t value = 0;
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end) badValue(flag, text, "not a whole number");
+  if (text.empty() || error != std::errc() || stop != end)
+    badValue(flag, text, "not a whole number");
   if (value < low || value > high) {
     badValue(flag, text, "must be from " + std::to_string(low) + " to " + std::to_string(high));
   }

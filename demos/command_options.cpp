@@ -23,7 +23,8 @@ private:
 bool isOption(const std::string& word) { return word.size() > 1 && word[0] == '-'; }
 
 std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return text;
 }
 
@@ -41,8 +42,10 @@ void CommandOptions::positional(std::string name, std::string help, bool require
   positionalOption_ = app_.add_option(positionalName_, positionalText_, std::move(help));
 }
 
-void CommandOptions::option(std::string flag, std::string value, std::string help, bool repeatable) {
-  Entry& entry = entries_.emplace_back(Entry{std::move(flag), std::move(value), repeatable, nullptr});
+void CommandOptions::option(std::string flag, std::string value, std::string help,
+                            bool repeatable) {
+  Entry& entry =
+      entries_.emplace_back(Entry{std::move(flag), std::move(value), repeatable, nullptr});
   // Zero or one word each time, so that a missing value is ours to name, not CLI11's.
   entry.option = app_.add_option(entry.flag)
                      ->description(std::move(help))
@@ -98,10 +101,10 @@ void CommandOptions::checkWords(const std::vector<std::string>& args) const {
       }
     }
     if (uses > 1 && !entry.repeatable) {
-      throw Error(entry.flag + ": given twice" +
-                  (entry.value.empty() ? std::string()
-                                       : " (" + texts[0] + ", then " + texts[1] + ")") +
-                  "; give it once");
+      throw Error(
+          entry.flag + ": given twice" +
+          (entry.value.empty() ? std::string() : " (" + texts[0] + ", then " + texts[1] + ")") +
+          "; give it once");
     }
   }
 }
@@ -137,7 +140,8 @@ std::string CommandOptions::list() const {
 
 std::string CommandOptions::usage() const {
   std::string out = "usage: " + command_;
-  if (!positionalName_.empty()) out += " " + (positionalRequired_ ? positionalName_ : "[" + positionalName_ + "]");
+  if (!positionalName_.empty())
+    out += " " + (positionalRequired_ ? positionalName_ : "[" + positionalName_ + "]");
   if (!entries_.empty()) out += " [options]";
   return out;
 }

@@ -15,7 +15,7 @@ namespace tumble::demos {
 
 class CommandOptions {
 public:
-  CommandOptions(const CommandOptions&) = delete;             // CLI11 holds pointers into it
+  CommandOptions(const CommandOptions&) = delete;  // CLI11 holds pointers into it
   CommandOptions& operator=(const CommandOptions&) = delete;
   /// `command` names the command in messages and usage ("tumble run"); `summary` heads --help.
   CommandOptions(std::string command, std::string summary);

@@ -17,7 +17,8 @@ std::string csvField(const std::string& text) {
   return quoted + "\"";
 }
 
-CsvRecorder::CsvRecorder(const std::string& file) : path_(file), file_(std::fopen(file.c_str(), "w")) {
+CsvRecorder::CsvRecorder(const std::string& file)
+    : path_(file), file_(std::fopen(file.c_str(), "w")) {
   if (!file_) {
     throw Error("--csv = " + file + ": cannot be opened for writing: " + std::strerror(errno));
   }

@@ -83,8 +83,8 @@ void checkOutputFiles(const std::vector<fs::path>& inputs, const std::vector<Out
     }
     for (std::size_t k = 0; k < i; ++k) {
       if (sameFile(outputs[i].path, outputs[k].path)) {
-        refuse(outputs[i], "the same file as " + outputs[k].flag + " = " + outputs[k].path.string() +
-                               "; give each output its own file");
+        refuse(outputs[i], "the same file as " + outputs[k].flag + " = " +
+                               outputs[k].path.string() + "; give each output its own file");
       }
     }
   }

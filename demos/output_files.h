@@ -9,7 +9,7 @@
 namespace tumble::demos {
 
 struct OutputFile {
-  std::string flag;             ///< the option that named it, e.g. "--csv"
+  std::string flag;  ///< the option that named it, e.g. "--csv"
   std::filesystem::path path;
 };
 

@@ -9,8 +9,8 @@ namespace tumble::demos {
 namespace {
 
 constexpr int kWidth = 40;
-constexpr auto kQuiet = std::chrono::seconds(1);            // runs shorter than this show nothing
-constexpr auto kRedraw = std::chrono::milliseconds(100);   // no more often: terminals are slow
+constexpr auto kQuiet = std::chrono::seconds(1);          // runs shorter than this show nothing
+constexpr auto kRedraw = std::chrono::milliseconds(100);  // no more often: terminals are slow
 
 }  // namespace
 

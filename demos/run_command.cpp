@@ -121,13 +121,15 @@ std::string describeChange(const Vec3& start, const Vec3& end) {
 void printSummary(const Scene& scene, const World& world, std::int64_t steps, double stepSeconds,
                   const Totals& start, const Totals& end, const AxisReversals& reversals) {
   const WorldSettings& s = world.settings();
-  std::printf("scene %s: %s\n", printable(scene.name).c_str(), printable(scene.description).c_str());
+  std::printf("scene %s: %s\n", printable(scene.name).c_str(),
+              printable(scene.description).c_str());
   std::printf("  bodies %zu, steps %lld of %.6f s (%.3f s simulated)\n", world.bodyCount(),
               static_cast<long long>(steps), scene.dt, world.time());
   std::printf("  integrator %s, solver %s, substeps %d, iterations %d\n",
               std::string(integratorName(s.angularIntegrator)).c_str(),
               std::string(solverName(s.contactSolver)).c_str(), s.substeps, s.iterations);
-  const std::string threads = s.threads == 0 ? std::string("every core") : std::to_string(s.threads);
+  const std::string threads =
+      s.threads == 0 ? std::string("every core") : std::to_string(s.threads);
   std::printf("  cost                     %.4f ms per step (threads: %s)\n",
               steps ? 1e3 * stepSeconds / double(steps) : 0.0, threads.c_str());
   std::printf("  kinetic energy           %.12f J -> %.12f J (%s)\n", start.energy, end.energy,
@@ -168,17 +170,20 @@ public:
 
   void print() const {
     if (pairs_.steps > 0) {
-      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
+      std::fprintf(stderr,
+                   "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
                    "%zu candidate pairs; some overlapping pairs went unexamined\n",
                    pairs_.steps, pairs_.first, collision::kMaxCandidatePairs);
     }
     if (manifolds_.steps > 0) {
-      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
+      std::fprintf(stderr,
+                   "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
                    "%zu contact manifolds; some contacts were left out\n",
                    manifolds_.steps, manifolds_.first, collision::kMaxManifolds);
     }
     if (fast_.steps > 0) {
-      std::fprintf(stderr, "tumble: warning: %lld steps (the first: step %lld) had bodies faster than "
+      std::fprintf(stderr,
+                   "tumble: warning: %lld steps (the first: step %lld) had bodies faster than "
                    "the speculative margin covers, which may pass through thin bodies (fastest: "
                    "'%s' at %.6g m/s)\n",
                    fast_.steps, fast_.first, printable(fastestName_).c_str(), fastestSpeed_);
@@ -240,7 +245,8 @@ int runScene(const RunOptions& options) {
                      static_cast<long long>(i), printable(e.what()).c_str());
         return 1;
       }
-      stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+      stepSeconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       reversals.update(*world);
       warnings.update(*world, i);
       if (csv && (i % options.every == 0 || i == steps)) csv->record(*world, i);

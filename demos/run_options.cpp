@@ -32,7 +32,8 @@ double positiveNumber(const std::string& flag, const std::string& text) {
 }  // namespace
 
 void describeRunOptions(CommandOptions& options) {
-  options.positional("SCENE", "a built-in scene's name (see tumble list) or a path to a .json scene file",
+  options.positional("SCENE",
+                     "a built-in scene's name (see tumble list) or a path to a .json scene file",
                      true);
   options.option("--steps", "N", "run N steps (0 or more)");
   options.option("--seconds", "T", "run round(T / dt) steps; without either, the scene's duration");
@@ -50,11 +51,14 @@ RunOptions readRunOptions(const CommandOptions& command) {
   } else {
     throw Error("scene: missing (tumble run SCENE ...; tumble list shows them)");
   }
-  if (const auto text = command.value("--steps")) options.steps = wholeNumber("--steps", *text, 0, kMaxSteps);
-  if (const auto text = command.value("--seconds")) options.seconds = positiveNumber("--seconds", *text);
+  if (const auto text = command.value("--steps"))
+    options.steps = wholeNumber("--steps", *text, 0, kMaxSteps);
+  if (const auto text = command.value("--seconds"))
+    options.seconds = positiveNumber("--seconds", *text);
   if (const auto text = command.value("--csv")) options.csvFile = *text;
   if (const auto text = command.value("--png")) options.pngFile = *text;
-  if (const auto text = command.value("--every")) options.every = wholeNumber("--every", *text, 1, kMaxSteps);
+  if (const auto text = command.value("--every"))
+    options.every = wholeNumber("--every", *text, 1, kMaxSteps);
   if (const auto text = command.value("--dt")) {
     options.dt = positiveNumber("--dt", *text);
     if (*options.dt > kMaxTimeStep) {

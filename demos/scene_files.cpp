@@ -23,8 +23,7 @@ std::filesystem::path resolveScene(const std::string& nameOrPath) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw Error("scene = " + nameOrPath + ": " + file.string() +
-                " is missing (tumble export-scenes " + scenesDirectory().string() +
-                " writes it)");
+                " is missing (tumble export-scenes " + scenesDirectory().string() + " writes it)");
   }
   return file;
 }

@@ -96,7 +96,8 @@ std::optional<SplittingAxes> parse(const Field<Record, std::optional<SplittingAx
   for (std::size_t i = 0; i < 3; ++i) axes[i] = static_cast<int>(wholeNumber(flag, parts[i], 0, 2));
   std::array<int, 3> sorted = axes;
   std::sort(sorted.begin(), sorted.end());
-  if (sorted != SplittingAxes{0, 1, 2}) badValue(flag, text, "must be an ordering of 0, 1 and 2, each once");
+  if (sorted != SplittingAxes{0, 1, 2})
+    badValue(flag, text, "must be an ordering of 0, 1 and 2, each once");
   (void)field;
   return axes;
 }

@@ -22,12 +22,17 @@ std::string number(double value) {
 std::string text(double v) { return number(v); }
 std::string text(int v) { return std::to_string(v); }
 std::string text(bool v) { return v ? "true" : "false"; }
-std::string text(const Vec3& v) { return "(" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ")"; }
+std::string text(const Vec3& v) {
+  return "(" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ")";
+}
 template <NamedEnum Enum>
-std::string text(Enum v) { return std::string(nameOf(v)); }
+std::string text(Enum v) {
+  return std::string(nameOf(v));
+}
 std::string text(const std::optional<SplittingAxes>& axes) {
   if (!axes) return "unset";
-  return std::to_string((*axes)[0]) + ", " + std::to_string((*axes)[1]) + ", " + std::to_string((*axes)[2]);
+  return std::to_string((*axes)[0]) + ", " + std::to_string((*axes)[1]) + ", " +
+         std::to_string((*axes)[2]);
 }
 
 template <typename Field>
@@ -52,8 +57,8 @@ std::vector<Row> rows() {
   forEachField(kWorldSettingsFields, [&](const auto& field) {
     std::string meaning(field.meaning);
     if (field.stored == Stored::Never) meaning += " (not stored in scenes or snapshots)";
-    out.push_back({std::string(field.key), std::string(field.unit), rangeOf(field), text(field.of(defaults)),
-                   meaning});
+    out.push_back({std::string(field.key), std::string(field.unit), rangeOf(field),
+                   text(field.of(defaults)), meaning});
   });
   return out;
 }
@@ -63,7 +68,8 @@ std::vector<Row> rows() {
 std::string settingsMarkdown() {
   std::string out = "| key | unit | range | default | meaning |\n|---|---|---|---|---|\n";
   for (const Row& row : rows()) {
-    out += "| `" + row[0] + "` | " + row[1] + " | " + row[2] + " | `" + row[3] + "` | " + row[4] + " |\n";
+    out += "| `" + row[0] + "` | " + row[1] + " | " + row[2] + " | `" + row[3] + "` | " + row[4] +
+           " |\n";
   }
   return out;
 }
@@ -76,7 +82,8 @@ std::string settingsText() {
   }
   std::string out;
   for (const Row& row : table) {
-    for (std::size_t i = 0; i < width.size(); ++i) out += row[i] + std::string(width[i] - row[i].size() + 2, ' ');
+    for (std::size_t i = 0; i < width.size(); ++i)
+      out += row[i] + std::string(width[i] - row[i].size() + 2, ' ');
     out += row[4] + "\n";
   }
   return out;

@@ -52,8 +52,8 @@ void describeSettings(CommandOptions& command) {
 }
 
 int printSettings(CommandOptions& command) {
-  const std::string table =
-      command.value("--markdown") ? tumble::demos::settingsMarkdown() : tumble::demos::settingsText();
+  const std::string table = command.value("--markdown") ? tumble::demos::settingsMarkdown()
+                                                        : tumble::demos::settingsText();
   std::fputs(table.c_str(), stdout);
   return 0;
 }
@@ -71,7 +71,8 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"run", "runs a scene headless and prints what happened", tumble::demos::describeRunOptions, runScene},
+    {"run", "runs a scene headless and prints what happened", tumble::demos::describeRunOptions,
+     runScene},
     {"list", "lists the built-in scenes", nullptr, listScenes},
     {"export-scenes", "writes every built-in scene to DIR/NAME.json", describeExport, exportScenes},
     {"settings", "lists the world settings: key, unit, range, default, meaning", describeSettings,
@@ -122,7 +123,8 @@ int main(int argc, char** argv) {
       }
       return entry.run(command);
     }
-    std::fprintf(stderr, "tumble: %s: unknown command\n%s", printable(args[0]).c_str(), usage().c_str());
+    std::fprintf(stderr, "tumble: %s: unknown command\n%s", printable(args[0]).c_str(),
+                 usage().c_str());
     return 2;
   } catch (const tumble::Error& e) {
     std::fprintf(stderr, "tumble: %s\n", printable(e.what()).c_str());

@@ -6,7 +6,8 @@
 namespace tumble::collision {
 
 Aabb computeAabb(const Shape& shape, const Pose& pose) {
-  return visitShape(shape, [&](const auto& s) { return detail::KindOf<decltype(s)>::aabb(s, pose); });
+  return visitShape(shape,
+                    [&](const auto& s) { return detail::KindOf<decltype(s)>::aabb(s, pose); });
 }
 
 bool rayHitsAabb(const Aabb& box, const Vec3& origin, const Vec3& direction, double maxDistance) {

@@ -149,9 +149,8 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
       }
     }
   }
-  std::sort(out.begin(), out.end(), [](const FatPair& x, const FatPair& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const FatPair& x, const FatPair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   return true;
 }
 

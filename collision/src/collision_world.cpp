@@ -176,12 +176,14 @@ void CollisionWorld::update() {
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
     // The merge walks here and below rely on the broadphase's order.
-    TUMBLE_ASSERT(i == 0 || std::pair{impl.rawPairs[i - 1].a, impl.rawPairs[i - 1].b} < std::pair{pair.a, pair.b});
+    TUMBLE_ASSERT(i == 0 || std::pair{impl.rawPairs[i - 1].a, impl.rawPairs[i - 1].b} <
+                                std::pair{pair.a, pair.b});
     while (old < m_manifolds.size() &&
            std::pair{m_manifolds[old].a, m_manifolds[old].b} < std::pair{pair.a, pair.b}) {
       ++old;
     }
-    const bool known = old < m_manifolds.size() && m_manifolds[old].a == pair.a && m_manifolds[old].b == pair.b;
+    const bool known =
+        old < m_manifolds.size() && m_manifolds[old].a == pair.a && m_manifolds[old].b == pair.b;
     Manifold& out = fresh[i];
     const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
     if (known && detail::refreshFromCache(m_manifolds[old], pair.colliderA->cache,
@@ -199,7 +201,8 @@ void CollisionWorld::update() {
     for (std::size_t k = begin; k < end; ++k) {
       const std::size_t i = misses[k];
       const detail::Broadphase::Pair& pair = impl.rawPairs[i];
-      outcomes[i] = buildPair(pair, detail::pairMargin(*pair.colliderA, *pair.colliderB, base), fresh[i]);
+      outcomes[i] =
+          buildPair(pair, detail::pairMargin(*pair.colliderA, *pair.colliderB, base), fresh[i]);
     }
   });
 
@@ -268,8 +271,8 @@ std::optional<RayHit> CollisionWorld::rayCast(const Vec3& origin, const Vec3& di
     if ((c.group & mask) == 0 || !rayHitsAabb(c.aabb, origin, unit, maxDistance)) {
       continue;
     }
-    const std::optional<ShapeRayHit> hit = collision::rayCast(c.shape, c.worldPose, origin, unit,
-                                                              maxDistance);
+    const std::optional<ShapeRayHit> hit =
+        collision::rayCast(c.shape, c.worldPose, origin, unit, maxDistance);
     // Strictly nearer only: on a tie the lower id, met first, stays.
     if (hit && (!nearest || hit->distance < nearest->distance)) {
       nearest = RayHit{id, c.owner, hit->point, hit->normal, hit->distance, hit->startedInside};

@@ -36,10 +36,12 @@ void checkPairIds(ColliderId a, ColliderId b, ColliderId nextId, const std::stri
   }
 }
 
-void checkOwner(ColliderId id, std::uint64_t owner, const OwnerOf& ownerOf, const std::string& field) {
+void checkOwner(ColliderId id, std::uint64_t owner, const OwnerOf& ownerOf,
+                const std::string& field) {
   const std::uint64_t* actual = ownerOf(id);
   if (actual != nullptr && *actual != owner) {
-    tumble::detail::throwField(field, owner, "differs from the owner of collider " + std::to_string(id));
+    tumble::detail::throwField(field, owner,
+                               "differs from the owner of collider " + std::to_string(id));
   }
 }
 
@@ -48,7 +50,8 @@ void checkStoredPose(const Pose& pose, const std::string& field) {
   detail::checkedPose(pose, field);
 }
 
-void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf, const std::string& field) {
+void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
+                   const std::string& field) {
   checkPairIds(m.a, m.b, nextId, field);
   checkOwner(m.a, m.ownerA, ownerOf, field + ".owner_a");
   checkOwner(m.b, m.ownerB, ownerOf, field + ".owner_b");
@@ -86,7 +89,8 @@ void checkPairList(const std::vector<ContactPair>& pairs, const std::string& fie
     const ContactPair& p = pairs[i];
     if (p.a == 0 || !(p.a < p.b)) {
       tumble::detail::throwField(indexed(field, i) + ".a, .b",
-                                 std::to_string(p.a) + ", " + std::to_string(p.b), "must satisfy 0 < a < b");
+                                 std::to_string(p.a) + ", " + std::to_string(p.b),
+                                 "must satisfy 0 < a < b");
     }
     if (i > 0 && !(std::pair(pairs[i - 1].a, pairs[i - 1].b) < std::pair(p.a, p.b))) {
       tumble::detail::throwField(indexed(field, i) + ".a, .b",
@@ -105,7 +109,8 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
       const Manifold& before = state.manifolds[i - 1];
       const Manifold& m = state.manifolds[i];
       if (!(std::pair(before.a, before.b) < std::pair(m.a, m.b))) {
-        tumble::detail::throwField(field + ".a, .b", std::to_string(m.a) + ", " + std::to_string(m.b),
+        tumble::detail::throwField(field + ".a, .b",
+                                   std::to_string(m.a) + ", " + std::to_string(m.b),
                                    "manifolds must be sorted by (a, b), each pair once");
       }
     }
@@ -147,7 +152,8 @@ CollisionState CollisionWorld::exportState() const {
   state.nextId = m_impl->nextId;
   state.colliders.reserve(m_impl->colliders.size());
   for (const auto& [id, c] : m_impl->colliders) {
-    state.colliders.push_back({id, c.shape, c.localPose, c.worldPose, c.owner, c.isStatic, c.group, c.mask});
+    state.colliders.push_back(
+        {id, c.shape, c.localPose, c.worldPose, c.owner, c.isStatic, c.group, c.mask});
   }
   saveContactState(state.contacts);
   return state;

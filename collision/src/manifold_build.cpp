@@ -180,8 +180,8 @@ SurfacePair singlePoint(const Feature& fa, const Feature& fb, const FclContact& 
 
 }  // namespace
 
-std::size_t buildContactPoints(const Shape& a, const Pose& poseA, const Shape& b,
-                               const Pose& poseB, const FclContact& contact, double margin,
+std::size_t buildContactPoints(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
+                               const FclContact& contact, double margin,
                                std::array<SurfacePair, kMaxManifoldPoints>& out) {
   const Vec3& n = contact.normal;
   const Feature fa = supportFeature(a, poseA, n);

@@ -20,12 +20,13 @@ struct SurfacePair {
 };
 
 /// Up to kMaxManifoldPoints pairs for the contact, written to `out`; returns how many (>= 1).
-std::size_t buildContactPoints(const Shape& a, const Pose& poseA, const Shape& b,
-                               const Pose& poseB, const FclContact& contact, double margin,
+std::size_t buildContactPoints(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
+                               const FclContact& contact, double margin,
                                std::array<SurfacePair, kMaxManifoldPoints>& out);
 
 /// Picks at most kMaxManifoldPoints of `points` that keep the deepest point and the largest area
-/// seen along `normal`; writes their indices to `chosen` in a deterministic order, returns how many.
+/// seen along `normal`; writes their indices to `chosen` in a deterministic order, returns how
+/// many.
 std::size_t reduceToFour(std::span<const SurfacePair> points, const Vec3& normal,
                          std::array<std::size_t, kMaxManifoldPoints>& chosen);
 

@@ -41,7 +41,8 @@ std::size_t reduceToFour(std::span<const SurfacePair> points, const Vec3& normal
     if (points[i].depth < deepest - kDepthTie) {
       continue;
     }
-    if (first == n || midpoint(points[i]).dot(tangent1) > midpoint(points[first]).dot(tangent1) + 1e-12) {
+    if (first == n ||
+        midpoint(points[i]).dot(tangent1) > midpoint(points[first]).dot(tangent1) + 1e-12) {
       first = i;
     }
   }
@@ -96,8 +97,8 @@ std::size_t reduceToFour(std::span<const SurfacePair> points, const Vec3& normal
         continue;
       }
       const Vec3 s = midpoint(points[i]);
-      const double gain = std::max({0.0, signedArea(p0, s, p2, normal) * -1.0,
-                                    signedArea(p2, s, p1, normal) * -1.0});
+      const double gain = std::max(
+          {0.0, signedArea(p0, s, p2, normal) * -1.0, signedArea(p2, s, p1, normal) * -1.0});
       if (gain > widest + 1e-15) {
         widest = gain;
         extra = i;

@@ -58,7 +58,8 @@ FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const
   Vec3 bestNormal = contact.normal;
   std::array<Vec3, 3> axes;
   for (int side = 0; side < 2; ++side) {
-    const std::size_t count = side == 0 ? faceDirections(a, poseA, axes) : faceDirections(b, poseB, axes);
+    const std::size_t count =
+        side == 0 ? faceDirections(a, poseA, axes) : faceDirections(b, poseB, axes);
     for (std::size_t i = 0; i < count; ++i) {
       for (const double sign : {1.0, -1.0}) {
         const Vec3 n = sign * axes[i];

@@ -36,9 +36,7 @@ void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double mar
 namespace {
 
 /// rad: the angle of the rotation `q` (of either sign).
-double rotationAngle(const Quat& q) {
-  return 2.0 * std::asin(std::min(1.0, q.vec().norm()));
-}
+double rotationAngle(const Quat& q) { return 2.0 * std::asin(std::min(1.0, q.vec().norm())); }
 
 /// The origin of the first frame seen from the second, for the relative pose second-in-first.
 Vec3 inverseOrigin(const Pose& relative) {
@@ -115,7 +113,8 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     q.position = 0.5 * (onA + onB);
     q.depth = depth;
     q.age = p.age + 1;
-    const Vec3 friction = p.tangentImpulse[0] * cached.tangent1 + p.tangentImpulse[1] * cached.tangent2;
+    const Vec3 friction =
+        p.tangentImpulse[0] * cached.tangent1 + p.tangentImpulse[1] * cached.tangent2;
     q.tangentImpulse = {friction.dot(out.tangent1), friction.dot(out.tangent2)};
   }
   return out.pointCount > 0;

@@ -9,10 +9,10 @@ namespace tumble::collision::detail {
 
 /// What the cache test needs of one collider, worked out once per pose.
 struct CacheGeometry {
-  Pose worldPose;                        ///< the shape's frame in the world
-  Mat3 worldRotation = Mat3::Identity(); ///< worldPose's rotation
-  Mat3 bodyRotation = Mat3::Identity();  ///< the body's frame in the world (the anchors are in it)
-  Vec3 bodyPosition = Vec3::Zero();      ///< m
+  Pose worldPose;                         ///< the shape's frame in the world
+  Mat3 worldRotation = Mat3::Identity();  ///< worldPose's rotation
+  Mat3 bodyRotation = Mat3::Identity();   ///< the body's frame in the world (the anchors are in it)
+  Vec3 bodyPosition = Vec3::Zero();       ///< m
   double reach = 0.0;  ///< m, the farthest point of the shape from its frame's origin
   double size = 0.0;   ///< m, the smallest radius, half extent or half height of the shape
 

@@ -24,7 +24,8 @@ struct Workers::Arena {
 void requireThreadCount(int threads) {
   if (threads < 0 || threads > collision::kMaxThreads) {
     throwField("threads", threads,
-               "must be a whole number from 0 (every core) to " + std::to_string(collision::kMaxThreads));
+               "must be a whole number from 0 (every core) to " +
+                   std::to_string(collision::kMaxThreads));
   }
 }
 

@@ -14,14 +14,12 @@ namespace tumble::catalog {
 namespace {
 
 constexpr double kMu = 0.5;
-constexpr SceneNeeds kFrictionless{.contacts = true, .friction = false, .gyroscopic = false,
-                                   .speculative = false};
+constexpr SceneNeeds kFrictionless{
+    .contacts = true, .friction = false, .gyroscopic = false, .speculative = false};
 constexpr double kStickAngle = 26.0 * std::numbers::pi / 180.0;  // below atan(0.5) = 26.57 deg
 constexpr double kSlideAngle = 27.5 * std::numbers::pi / 180.0;  // above it
 
-Quat tiltAboutZ(double angle) {
-  return Quat(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
-}
+Quat tiltAboutZ(double angle) { return Quat(Eigen::AngleAxisd(angle, Vec3::UnitZ())); }
 
 // A slab tilted by `angle` with its top face through `origin`, and a unit cube resting on it.
 void addSlope(Scene& scene, const std::string& label, double angle, const Vec3& origin) {
@@ -57,7 +55,9 @@ public:
     const double a = kG * (std::sin(kSlideAngle) - kMu * std::cos(kSlideAngle));
     const double exact = 0.5 * a * time_ * time_;
     const double slideError = std::abs(slid_ - exact);
-    return {"distance_error", "m", std::max(stick_, slideError),
+    return {"distance_error",
+            "m",
+            std::max(stick_, slideError),
             {{"sticking_displacement_m", stick_},
              {"sliding_distance_m", slid_},
              {"sliding_exact_m", exact},
@@ -91,7 +91,9 @@ public:
   Measurement result() const override {
     const double distance = kSlideSpeed * kSlideSpeed / (2.0 * kMu * kG);
     const double stop = kSlideSpeed / (kMu * kG);
-    return {"distance_error", "m", std::abs(x_ - distance),
+    return {"distance_error",
+            "m",
+            std::abs(x_ - distance),
             {{"distance_m", x_},
              {"exact_distance_m", distance},
              {"stop_time_s", stopTime_},
@@ -167,10 +169,14 @@ public:
     double worst = 0.0;
     for (std::size_t i = 0; i < expected_.size(); ++i)
       worst = std::max(worst, (last_[i].linearVelocity - Vec3(expected_[i], 0, 0)).norm());
-    Measurement m{"velocity_error", "m/s", worst,
-                  {{"max_momentum_error_kg_m_per_s", momentum_}, {"max_energy_error_rel", energy_}}};
+    Measurement m{"velocity_error",
+                  "m/s",
+                  worst,
+                  {{"max_momentum_error_kg_m_per_s", momentum_},
+                   {"max_energy_error_rel", energy_}}};
     for (std::size_t i = 0; i < last_.size(); ++i)
-      m.figures.push_back({"v" + std::to_string(i + 1) + "_x_m_per_s", last_[i].linearVelocity.x()});
+      m.figures.push_back(
+          {"v" + std::to_string(i + 1) + "_x_m_per_s", last_[i].linearVelocity.x()});
     return m;
   }
 
@@ -291,9 +297,9 @@ std::vector<SceneEntry> contactScenes() {
             ground.friction = 0.0;
             scene.bodies.push_back(ground);
             for (std::size_t b = 0; b < kRestitutions.size(); ++b) {
-              BodyDef ball = solidSphere(
-                  "ball-" + std::to_string(b), kBallRadius, 1.0,
-                  Vec3(2.0 * static_cast<double>(b) - 1.0, kDropHeight + kBallRadius, 0.0));
+              BodyDef ball = solidSphere("ball-" + std::to_string(b), kBallRadius, 1.0,
+                                         Vec3(2.0 * static_cast<double>(b) - 1.0,
+                                              kDropHeight + kBallRadius, 0.0));
               ball.restitution = kRestitutions[b];
               ball.friction = 0.0;
               scene.bodies.push_back(ball);
@@ -372,7 +378,8 @@ std::vector<SceneEntry> contactScenes() {
             scene.settings.gravity = Vec3::Zero();
             scene.bodies.push_back(elasticBall("ball-1", 1.0, -1.5, 2.0));
             for (int i = 1; i < 5; ++i)
-              scene.bodies.push_back(elasticBall("ball-" + std::to_string(i + 1), 1.0, i - 1.0, 0.0));
+              scene.bodies.push_back(
+                  elasticBall("ball-" + std::to_string(i + 1), 1.0, i - 1.0, 0.0));
             return scene;
           },
       .quickDuration = 2.0,

@@ -38,10 +38,11 @@ inline RotationState rk4Step(const RotationState& s, const Vec3& inertia, double
   const RotationState k4 = rotationDerivative(addScaled(s, k3, h), inertia);
   RotationState next;
   next.orientation.coeffs() =
-      s.orientation.coeffs() + h / 6 * (k1.orientation.coeffs() + 2 * k2.orientation.coeffs() +
-                                        2 * k3.orientation.coeffs() + k4.orientation.coeffs());
-  next.bodyOmega = s.bodyOmega + h / 6 * (k1.bodyOmega + 2 * k2.bodyOmega + 2 * k3.bodyOmega +
-                                          k4.bodyOmega);
+      s.orientation.coeffs() + h / 6 *
+                                   (k1.orientation.coeffs() + 2 * k2.orientation.coeffs() +
+                                    2 * k3.orientation.coeffs() + k4.orientation.coeffs());
+  next.bodyOmega =
+      s.bodyOmega + h / 6 * (k1.bodyOmega + 2 * k2.bodyOmega + 2 * k3.bodyOmega + k4.bodyOmega);
   next.orientation.normalize();
   return next;
 }
@@ -89,8 +90,6 @@ inline double meanInterval(const std::vector<double>& times) {
 }
 
 /// The angle (rad) of the rotation that takes `a` to `b`.
-inline double rotationAngleBetween(const Quat& a, const Quat& b) {
-  return a.angularDistance(b);
-}
+inline double rotationAngleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b); }
 
 }  // namespace tumble::catalog

@@ -12,10 +12,10 @@
 namespace tumble::catalog {
 namespace {
 
-constexpr double kRadius = 0.2;       // m
-constexpr double kSpacing = 0.5;      // m between sphere centres as they start
+constexpr double kRadius = 0.2;   // m
+constexpr double kSpacing = 0.5;  // m between sphere centres as they start
 constexpr int kLayers = 10;
-constexpr double kWallHeight = 3.0;   // m
+constexpr double kWallHeight = 3.0;  // m
 constexpr double kWallHalfThickness = 0.25;
 
 // Half the box's inside width for a grid of `perSide` spheres a side.
@@ -59,7 +59,9 @@ public:
       if (std::abs(p.x()) > reach || std::abs(p.z()) > reach || p.y() < -kRadius) ++escapes;
       fastest = std::max(fastest, last_[i].linearVelocity.norm());
     }
-    return {"penetration", "m", maxPenetration_,
+    return {"penetration",
+            "m",
+            maxPenetration_,
             {{"mean_deepest_penetration_m", samples_ ? sumPenetration_ / samples_ : 0.0},
              {"escapes", static_cast<double>(escapes)},
              {"final_max_speed_m_per_s", fastest}}};
@@ -153,9 +155,10 @@ std::vector<SceneEntry> pileScenes() {
       .build = [] { return spherePile(kPileCount); },
       .quickDuration = 1.5,
       .needs = {},
-      .makeMeter = [](const SceneSpec&, double, double duration) {
-        return std::make_unique<PileMeter>(5, innerHalfWidth(gridSide(kPileCount)), duration);
-      },
+      .makeMeter =
+          [](const SceneSpec&, double, double duration) {
+            return std::make_unique<PileMeter>(5, innerHalfWidth(gridSide(kPileCount)), duration);
+          },
       .answer = "1,000 spheres r 0.2 m poured into an open box: no overlap, none leaves the box",
       // Soft contacts under a pile's weight sink by millimetres; a tenth of the radius would be
       // spheres visibly passing into each other.

@@ -18,7 +18,8 @@ PythonRandom::PythonRandom(std::uint32_t seed) {
   // random_seed does for a small non-negative int.
   state_[0] = 19650218u;
   for (int i = 1; i < kN; ++i)
-    state_[i] = 1812433253u * (state_[i - 1] ^ (state_[i - 1] >> 30)) + static_cast<std::uint32_t>(i);
+    state_[i] =
+        1812433253u * (state_[i - 1] ^ (state_[i - 1] >> 30)) + static_cast<std::uint32_t>(i);
   const std::uint32_t key[1] = {seed};
   constexpr int keyLength = 1;
   int i = 1, j = 0;

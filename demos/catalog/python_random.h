@@ -14,8 +14,8 @@ class PythonRandom {
 public:
   /// random.Random(seed) for a seed below 2^32.
   explicit PythonRandom(std::uint32_t seed);
-  double random();                      ///< [0, 1) with 53 random bits
-  double uniform(double a, double b);   ///< a + (b - a) * random()
+  double random();                        ///< [0, 1) with 53 random bits
+  double uniform(double a, double b);     ///< a + (b - a) * random()
   double gauss(double mu, double sigma);  ///< Box-Muller, every second value cached
 
 private:

@@ -12,7 +12,6 @@
 namespace tumble::catalog {
 namespace {
 
-
 // RK4's error falls as h^4: at h <= 1e-4 s it is below 1e-12 over these runs, far under any
 // engine's at the steps benchmarked.
 constexpr double kReferenceStep = 1e-4;
@@ -21,8 +20,8 @@ constexpr double kReferenceStep = 1e-4;
 // plane normal to y, spaced half a flip period apart.
 template <typename OrientationAt>
 double halfFlipPeriod(std::size_t samples, double dt, OrientationAt orientationAt) {
-  return meanInterval(flipTimes(
-      samples, dt, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), orientationAt));
+  return meanInterval(
+      flipTimes(samples, dt, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), orientationAt));
 }
 
 class DzhanibekovMeter : public Meter {
@@ -49,8 +48,8 @@ public:
     normDrift_ = std::max(normDrift_, std::abs(momentum.norm() - l0_.norm()) / l0_.norm());
     const auto index = static_cast<std::size_t>(std::lround(time / dt_));
     if (index < reference_.size())
-      orientationError_ =
-          std::max(orientationError_, rotationBetween(s.orientation, reference_[index].orientation));
+      orientationError_ = std::max(orientationError_,
+                                   rotationBetween(s.orientation, reference_[index].orientation));
   }
 
   Measurement result() const override {
@@ -61,7 +60,9 @@ public:
         halfFlipPeriod(samples, dt_, [&](std::size_t i) { return reference_[i].orientation; });
     const double periodError =
         referencePeriod > 0.0 ? std::abs(period - referencePeriod) / referencePeriod : 0.0;
-    return {"orientation_error", "rad", orientationError_,
+    return {"orientation_error",
+            "rad",
+            orientationError_,
             {{"energy_drift_rel", energyDrift_},
              {"L_vector_drift_rel", momentumDrift_},
              {"L_norm_drift_rel", normDrift_},
@@ -101,10 +102,10 @@ std::vector<SceneEntry> rotationScenes() {
           },
       .quickDuration = 5.0,
       .needs = {.contacts = false, .friction = false, .gyroscopic = true, .speculative = false},
-      .makeMeter = [](const SceneSpec& spec, double dt,
-                      double duration) {
-        return std::make_unique<DzhanibekovMeter>(spec.bodies.at(0), dt, duration);
-      },
+      .makeMeter =
+          [](const SceneSpec& spec, double dt, double duration) {
+            return std::make_unique<DzhanibekovMeter>(spec.bodies.at(0), dt, duration);
+          },
       .answer = "box 1x2x3 m spun at (0.01, 5, 0.01) rad/s: E and L constant, orientation as RK4 "
                 "at 1e-4 s",
       // Tumble's default integrator keeps this spin on the RK4 reference to rounding over the

@@ -35,7 +35,8 @@ BodyDef staticBox(const std::string& name, const Vec3& halfExtents, const Vec3& 
 /// A dynamic cube of edge `size`, its mass left to Tumble's default (1 kg) unless given.
 BodyDef cube(const std::string& name, const Vec3& position, double size = 1.0);
 /// A dynamic box of `mass` kg.
-BodyDef solidBox(const std::string& name, const Vec3& halfExtents, double mass, const Vec3& position);
+BodyDef solidBox(const std::string& name, const Vec3& halfExtents, double mass,
+                 const Vec3& position);
 /// A dynamic solid sphere of `mass` kg.
 BodyDef solidSphere(const std::string& name, double radius, double mass, const Vec3& position);
 /// A dynamic solid cone of `mass` kg; `position` is its centre of mass, h/4 above the base.

@@ -74,7 +74,8 @@ bool engineNeutral(const Scene& scene, std::string* why) {
     if (def.gravityScale != 1.0) return refuse(def.name + " scales its gravity");
     if (def.rollingResistance != 0.0 || def.spinningFriction != 0.0)
       return refuse(def.name + " has rolling resistance or spinning friction");
-    if (def.collisionGroup != BodyDef{}.collisionGroup || def.collisionMask != BodyDef{}.collisionMask)
+    if (def.collisionGroup != BodyDef{}.collisionGroup ||
+        def.collisionMask != BodyDef{}.collisionMask)
       return refuse(def.name + " filters its collisions");
   }
   return true;
@@ -93,8 +94,10 @@ SceneSpec toSpec(const Scene& scene, const SceneNeeds& needs) {
     BodySpec body;
     body.name = def.name;
     body.shape = shapeKind(def.shape);
-    if (const auto* sphere = std::get_if<collision::Sphere>(&def.shape)) body.radius = sphere->radius;
-    if (const auto* box = std::get_if<collision::Box>(&def.shape)) body.halfExtents = box->halfExtents;
+    if (const auto* sphere = std::get_if<collision::Sphere>(&def.shape))
+      body.radius = sphere->radius;
+    if (const auto* box = std::get_if<collision::Box>(&def.shape))
+      body.halfExtents = box->halfExtents;
     if (const auto* cone = std::get_if<collision::Cone>(&def.shape)) {
       body.radius = cone->radius;
       body.height = cone->height;

@@ -28,8 +28,8 @@ struct SceneEntry {
   SceneNeeds needs;            ///< what its physics needs, for the benchmark's presets
 
   // The meter: what is measured and its known answer. Scenes without one are for looking at.
-  MeterFactory makeMeter;   ///< empty for a scene without a known answer
-  std::string answer;       ///< the known answer the error is measured against, in words
+  MeterFactory makeMeter;  ///< empty for a scene without a known answer
+  std::string answer;      ///< the known answer the error is measured against, in words
   /// The largest error Tumble's default settings may show over the quick duration at the scene's
   /// own dt, with the reason for it in the entry; the scene tests hold Tumble to it.
   double tolerance = 0.0;

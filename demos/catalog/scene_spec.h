@@ -27,15 +27,16 @@ enum class ShapeKind { Sphere, Box, Cone };
 struct BodySpec {
   std::string name;
   ShapeKind shape = ShapeKind::Box;
-  double radius = 0.5;                                        // sphere, cone
+  double radius = 0.5;                                           // sphere, cone
   Eigen::Vector3d halfExtents = Eigen::Vector3d::Constant(0.5);  // box
-  double height = 1.0;                                        // cone
-  Eigen::Vector3d shapeOffset = Eigen::Vector3d::Zero();      // body frame, centre of mass to shape
+  double height = 1.0;                                           // cone
+  Eigen::Vector3d shapeOffset = Eigen::Vector3d::Zero();  // body frame, centre of mass to shape
 
-  double mass = 1.0;                                          // kg; 0 = static
-  Eigen::Vector3d principalInertia = Eigen::Vector3d::Ones(); // kg m^2, body frame; ignored if static
+  double mass = 1.0;  // kg; 0 = static
+  // kg m^2, body frame; ignored if static
+  Eigen::Vector3d principalInertia = Eigen::Vector3d::Ones();
 
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // centre of mass, world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre of mass, world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d linearVelocity = Eigen::Vector3d::Zero();   // world
   Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();  // world

@@ -63,7 +63,8 @@ Scene coneRoll() {
     // Lying on its side, a cone touches the floor along one slant line. Turn it about z so that
     // the slant line's outward normal (h, r, 0)/slant points down.
     const Quat q = aboutAxis(Vec3::UnitZ(), -kPi / 2.0 - std::atan2(r, h));
-    const double height = 3.0 * h * r / (4.0 * slant);  // centroid to slant line, the resting height
+    // centroid to slant line, the resting height
+    const double height = 3.0 * h * r / (4.0 * slant);
     const Vec3 position(0.0, height, -3.0 + 3.0 * i);
     // Rolling without slipping spins it about the contact line through the apex.
     const Vec3 apex = position + rotate(q, Vec3(0.0, 0.75 * h, 0.0));
@@ -91,13 +92,17 @@ Scene pile() {
   // must not reach its mid-plane, past which the contact normal would point the other way.
   const double floorHalf = 1.0;
   const double across = inner / 2 + 2 * wall;
-  scene.bodies.push_back(staticBox("bin-bottom", Vec3(across, floorHalf, across),
-                                   Vec3(0.0, -floorHalf, 0.0)));
+  scene.bodies.push_back(
+      staticBox("bin-bottom", Vec3(across, floorHalf, across), Vec3(0.0, -floorHalf, 0.0)));
   const double side = inner / 2 + wall;
-  scene.bodies.push_back(staticBox("bin-left", Vec3(wall, height / 2, across), Vec3(-side, height / 2, 0.0)));
-  scene.bodies.push_back(staticBox("bin-right", Vec3(wall, height / 2, across), Vec3(side, height / 2, 0.0)));
-  scene.bodies.push_back(staticBox("bin-back", Vec3(inner / 2, height / 2, wall), Vec3(0.0, height / 2, -side)));
-  scene.bodies.push_back(staticBox("bin-front", Vec3(inner / 2, height / 2, wall), Vec3(0.0, height / 2, side)));
+  scene.bodies.push_back(
+      staticBox("bin-left", Vec3(wall, height / 2, across), Vec3(-side, height / 2, 0.0)));
+  scene.bodies.push_back(
+      staticBox("bin-right", Vec3(wall, height / 2, across), Vec3(side, height / 2, 0.0)));
+  scene.bodies.push_back(
+      staticBox("bin-back", Vec3(inner / 2, height / 2, wall), Vec3(0.0, height / 2, -side)));
+  scene.bodies.push_back(
+      staticBox("bin-front", Vec3(inner / 2, height / 2, wall), Vec3(0.0, height / 2, side)));
   const double cell = 1.0;
   const int columns = 6, layers = 9;
   int index = 0;
@@ -111,11 +116,14 @@ Scene pile() {
         const double z = (k - (columns - 1) / 2.0) * cell + rng.uniform(-0.03, 0.03);
         double v[4];
         for (double& c : v) c = rng.gauss(0.0, 1.0);
-        const double norm = std::sqrt(((0.0 + v[0] * v[0]) + v[1] * v[1] + v[2] * v[2]) + v[3] * v[3]);
+        const double norm =
+            std::sqrt(((0.0 + v[0] * v[0]) + v[1] * v[1] + v[2] * v[2]) + v[3] * v[3]);
         BodyDef body;
         body.name = "piece-" + std::to_string(index);
         switch (index % 3) {
-          case 0: body.shape.emplace<collision::Sphere>(roundToThousandths(rng.uniform(0.2, 0.45))); break;
+          case 0:
+            body.shape.emplace<collision::Sphere>(roundToThousandths(rng.uniform(0.2, 0.45)));
+            break;
           case 1: {
             // Half extents whose half diagonal stays below 0.45 m.
             Vec3 half;

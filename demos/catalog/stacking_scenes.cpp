@@ -37,7 +37,9 @@ public:
       if (d > kCollapseDistance) ++collapsed;
     }
     const double moving = static_cast<double>(std::max<std::size_t>(final_.size(), 1));
-    return {"drift", "m", maxDrift_,
+    return {"drift",
+            "m",
+            maxDrift_,
             {{"mean_final_drift_m", sum / moving},
              {"top_height_change_m", top_},
              {"max_tilt_rad", maxTilt_},
@@ -76,8 +78,8 @@ void addPyramid(Scene& scene, int base) {
     const int count = base - row;
     for (int i = 0; i < count; ++i) {
       const double x = (i - (count - 1) / 2.0) * 1.0;
-      scene.bodies.push_back(cube("cube-" + std::to_string(row) + "-" + std::to_string(i),
-                                  Vec3(x, 0.5 + row, 0.0)));
+      scene.bodies.push_back(
+          cube("cube-" + std::to_string(row) + "-" + std::to_string(i), Vec3(x, 0.5 + row, 0.0)));
     }
   }
 }
@@ -90,8 +92,8 @@ constexpr double kStackDriftTolerance = 0.01;  // m
 // A stack of cubes on the floor at rest, scored by how far any cube drifts.
 SceneEntry restingStack(std::string name, std::string description, std::function<Scene()> build,
                         double quickDuration, std::string answer) {
-  SceneEntry entry = toLookAt(std::move(name), std::move(description), std::move(build),
-                              quickDuration);
+  SceneEntry entry =
+      toLookAt(std::move(name), std::move(description), std::move(build), quickDuration);
   entry.makeMeter = stackMeter;
   entry.answer = std::move(answer);
   entry.tolerance = kStackDriftTolerance;
@@ -115,7 +117,9 @@ public:
     slide_ = std::max(slide_, std::abs(states[2].position.x() - states[1].position.x()));
   }
   Measurement result() const override {
-    return {"sinking", "m", heavySink_,
+    return {"sinking",
+            "m",
+            heavySink_,
             {{"light_sinking_m", lightSink_},
              {"final_centre_gap_m", gap_},
              {"max_offset_x_m", slide_}}};
@@ -123,8 +127,7 @@ public:
 
 private:
   bool started_ = false;
-  double light0_ = 0.0, heavy0_ = 0.0, heavySink_ = 0.0, lightSink_ = 0.0, gap_ = 1.0,
-         slide_ = 0.0;
+  double light0_ = 0.0, heavy0_ = 0.0, heavySink_ = 0.0, lightSink_ = 0.0, gap_ = 1.0, slide_ = 0.0;
 };
 
 class ConeRestMeter : public Meter {

@@ -13,7 +13,7 @@ const Eigen::Vector3f kVelocityColour(0.2f, 1.0f, 0.3f);
 const Eigen::Vector3f kAngularColour(1.0f, 0.3f, 1.0f);
 const Eigen::Vector3f kComColour(1.0f, 1.0f, 1.0f);
 
-constexpr double kVelocitySeconds = 0.25;    // a velocity arrow shows this much travel
+constexpr double kVelocitySeconds = 0.25;     // a velocity arrow shows this much travel
 constexpr double kMetresPerRadPerSec = 0.25;  // angular velocity arrow length per rad/s
 constexpr double kNormalLength = 0.3;         // m
 
@@ -54,12 +54,14 @@ void collectDebugLines(const World& world, const DebugToggles& toggles, DebugLin
   for (const BodyId id : world.bodyIds()) {
     const Body& body = world.body(id);
     if (toggles.aabbs) {
-      const collision::Aabb box = collision::computeAabb(body.shape(), body.pose() * body.colliderPose());
+      const collision::Aabb box =
+          collision::computeAabb(body.shape(), body.pose() * body.colliderPose());
       lines.addBox(box.min, box.max, kAabbColour);
     }
     if (!body.isDynamic()) continue;
     const Vec3& x = body.position();
-    if (toggles.velocities) lines.add(x, x + kVelocitySeconds * body.linearVelocity(), kVelocityColour);
+    if (toggles.velocities)
+      lines.add(x, x + kVelocitySeconds * body.linearVelocity(), kVelocityColour);
     if (toggles.angularVelocities) {
       lines.add(x, x + kMetresPerRadPerSec * body.angularVelocity(), kAngularColour);
     }

@@ -15,11 +15,11 @@ class World;
 namespace tumble::viewer {
 
 struct DebugToggles {
-  bool contacts = false;          ///< points and normals (A to B)
-  bool aabbs = false;             ///< from each body's shape at its pose
-  bool velocities = false;        ///< linear velocity, 0.25 s of travel
-  bool angularVelocities = false; ///< angular velocity, 0.25 m per rad/s
-  bool centresOfMass = false;     ///< a small cross at each body's position
+  bool contacts = false;           ///< points and normals (A to B)
+  bool aabbs = false;              ///< from each body's shape at its pose
+  bool velocities = false;         ///< linear velocity, 0.25 s of travel
+  bool angularVelocities = false;  ///< angular velocity, 0.25 m per rad/s
+  bool centresOfMass = false;      ///< a small cross at each body's position
 };
 
 class DebugLines {

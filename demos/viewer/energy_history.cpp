@@ -8,7 +8,8 @@ double potentialEnergy(const World& world) {
   double total = 0.0;
   for (const BodyId id : world.bodyIds()) {
     const Body& body = world.body(id);
-    if (body.isDynamic()) total -= body.mass() * body.gravityScale() * world.settings().gravity.dot(body.position());
+    if (body.isDynamic())
+      total -= body.mass() * body.gravityScale() * world.settings().gravity.dot(body.position());
   }
   return total;
 }

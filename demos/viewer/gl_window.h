@@ -17,8 +17,8 @@ std::string noDisplayMessage();
 class GlWindow {
 public:
   struct Options {
-    int width = 1280;   ///< pixels
-    int height = 720;   ///< pixels
+    int width = 1280;  ///< pixels
+    int height = 720;  ///< pixels
     std::string title = "Tumble";
     bool visible = true;
     bool vsync = true;

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     tumble::demos::CommandOptions command(
-        "tumble-viewer", "Watch a scene, push and grab its bodies, change its settings as it runs.");
+        "tumble-viewer",
+        "Watch a scene, push and grab its bodies, change its settings as it runs.");
     tumble::viewer::describeViewerOptions(command);
     if (!command.parse(args)) {
       std::fputs(command.help().c_str(), stdout);
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
     }
     const tumble::viewer::ViewerOptions options = tumble::viewer::readViewerOptions(command);
     if (!tumble::viewer::displayAvailable()) {
-      std::fprintf(stderr, "tumble-viewer: %s; without one, `tumble run %s` runs the scene headless\n",
+      std::fprintf(stderr,
+                   "tumble-viewer: %s; without one, `tumble run %s` runs the scene headless\n",
                    tumble::viewer::noDisplayMessage().c_str(), options.scene.c_str());
       return 2;
     }

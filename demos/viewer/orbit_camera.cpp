@@ -9,10 +9,10 @@
 namespace tumble::viewer {
 namespace {
 
-constexpr double kMaxPitch = 1.55;       // rad: just short of straight down, where yaw is lost
+constexpr double kMaxPitch = 1.55;  // rad: just short of straight down, where yaw is lost
 constexpr double kRadiansPerPixel = 0.008;
-constexpr double kNear = 0.05;           // m
-constexpr double kFar = 1000.0;          // m
+constexpr double kNear = 0.05;   // m
+constexpr double kFar = 1000.0;  // m
 
 }  // namespace
 
@@ -60,10 +60,12 @@ void OrbitCamera::frame(const World& world, double aspect) {
   const Vec3 f = forward(), r = right(), u = up();
   double needed = 1.0;
   for (int i = 0; i < 8; ++i) {
-    const Vec3 corner(i & 1 ? bounds.max.x() : bounds.min.x(), i & 2 ? bounds.max.y() : bounds.min.y(),
+    const Vec3 corner(i & 1 ? bounds.max.x() : bounds.min.x(),
+                      i & 2 ? bounds.max.y() : bounds.min.y(),
                       i & 4 ? bounds.max.z() : bounds.min.z());
     const Vec3 o = corner - target_;
-    needed = std::max({needed, std::abs(o.dot(r)) / tanX - o.dot(f), std::abs(o.dot(u)) / tanY - o.dot(f)});
+    needed = std::max(
+        {needed, std::abs(o.dot(r)) / tanX - o.dot(f), std::abs(o.dot(u)) / tanY - o.dot(f)});
   }
   distance_ = needed;
 }
@@ -75,7 +77,8 @@ void OrbitCamera::orbit(double dxPixels, double dyPixels) {
 
 void OrbitCamera::pan(double dxPixels, double dyPixels, int viewportHeight) {
   // Move the target so the point under the cursor stays under it, at the target's depth.
-  const double metresPerPixel = 2.0 * distance_ * std::tan(0.5 * fovY_) / std::max(viewportHeight, 1);
+  const double metresPerPixel =
+      2.0 * distance_ * std::tan(0.5 * fovY_) / std::max(viewportHeight, 1);
   target_ += metresPerPixel * (-dxPixels * right() + dyPixels * up());
 }
 
@@ -86,7 +89,8 @@ void OrbitCamera::zoom(double wheelSteps) {
 Vec3 OrbitCamera::eye() const { return target_ - distance_ * forward(); }
 
 Vec3 OrbitCamera::forward() const {
-  return Vec3(-std::cos(pitch_) * std::sin(yaw_), -std::sin(pitch_), -std::cos(pitch_) * std::cos(yaw_));
+  return Vec3(-std::cos(pitch_) * std::sin(yaw_), -std::sin(pitch_),
+              -std::cos(pitch_) * std::cos(yaw_));
 }
 
 Vec3 OrbitCamera::right() const { return forward().cross(Vec3::UnitY()).normalized(); }
@@ -125,7 +129,8 @@ Ray OrbitCamera::rayThroughPixel(double x, double y, int width, int height) cons
   return {eye(), direction.normalized()};
 }
 
-std::optional<Eigen::Vector2d> OrbitCamera::project(const Vec3& point, int width, int height) const {
+std::optional<Eigen::Vector2d> OrbitCamera::project(const Vec3& point, int width,
+                                                    int height) const {
   const Vec3 d = point - eye();
   const double depth = d.dot(forward());
   if (depth <= kNear) return std::nullopt;

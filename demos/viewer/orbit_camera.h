@@ -47,10 +47,10 @@ public:
 
 private:
   Vec3 target_ = Vec3(0.0, 1.0, 0.0);
-  double yaw_ = 0.0;         ///< rad about +y; 0 looks along -z
-  double pitch_ = 0.35;      ///< rad above the horizon
-  double distance_ = 12.0;   ///< m
-  double fovY_ = 0.785398;   ///< rad, 45 degrees
+  double yaw_ = 0.0;        ///< rad about +y; 0 looks along -z
+  double pitch_ = 0.35;     ///< rad above the horizon
+  double distance_ = 12.0;  ///< m
+  double fovY_ = 0.785398;  ///< rad, 45 degrees
 };
 
 }  // namespace tumble::viewer

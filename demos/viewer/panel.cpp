@@ -63,8 +63,8 @@ void energyPlot(const EnergyHistory& energy) {
   const ImVec2 size(ImGui::GetContentRegionAvail().x, 60.0f);
   char label[64];
   std::snprintf(label, sizeof label, "kinetic %.4g J", energy.kinetic().back());
-  ImGui::PlotLines("##kinetic", energy.kinetic().data(), static_cast<int>(energy.kinetic().size()), 0,
-                   label, 0.0f, FLT_MAX, size);
+  ImGui::PlotLines("##kinetic", energy.kinetic().data(), static_cast<int>(energy.kinetic().size()),
+                   0, label, 0.0f, FLT_MAX, size);
   std::snprintf(label, sizeof label, "potential %+.4g J since reset", energy.potential().back());
   ImGui::PlotLines("##potential", energy.potential().data(),
                    static_cast<int>(energy.potential().size()), 0, label, FLT_MAX, FLT_MAX, size);
@@ -74,7 +74,8 @@ void statistics(const World& world) {
   if (!ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
   std::size_t points = 0;
   for (const collision::Manifold& m : world.contacts()) points += m.pointCount;
-  ImGui::Text("time %.3f s, step %llu", world.time(), static_cast<unsigned long long>(world.stepCount()));
+  ImGui::Text("time %.3f s, step %llu", world.time(),
+              static_cast<unsigned long long>(world.stepCount()));
   ImGui::Text("bodies %zu, manifolds %zu, contact points %zu", world.bodyCount(),
               world.contacts().size(), points);
   const StepProfile& p = world.profile();
@@ -94,7 +95,8 @@ void drawPanel(PanelState& state, const World& world) {
   // Top right, out of the way of scenes, which the camera centres; the overlay toggles start
   // folded so that the panel fits a small window.
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 8, viewport->WorkPos.y + 8),
+  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 8,
+                                 viewport->WorkPos.y + 8),
                           ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.85f);
@@ -109,7 +111,8 @@ void drawPanel(PanelState& state, const World& world) {
     ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::PopStyleColor();
   }
-  ImGui::TextDisabled("left: push a body, or drag to orbit\nshift-left or middle drag: pan\nwheel: zoom   right drag: grab");
+  ImGui::TextDisabled(
+      "left: push a body, or drag to orbit\nshift-left or middle drag: pan\nwheel: zoom   right drag: grab");
   ImGui::End();
 }
 

@@ -21,18 +21,18 @@ struct PanelState {
   std::string sceneLabel;               ///< what the picker shows for the current scene
 
   bool paused = false;
-  double dt = 1.0 / 60.0;               ///< s per step
-  WorldSettings settings;               ///< edited here, applied by the app
-  double clickForce = 200.0;            ///< N along the pick ray, for one step
+  double dt = 1.0 / 60.0;     ///< s per step
+  WorldSettings settings;     ///< edited here, applied by the app
+  double clickForce = 200.0;  ///< N along the pick ray, for one step
   DebugToggles toggles;
-  std::string message;                  ///< the last error, shown in red until the next reset
-  EnergyHistory energy;                 ///< recorded by the app after each step
+  std::string message;   ///< the last error, shown in red until the next reset
+  EnergyHistory energy;  ///< recorded by the app after each step
 
   // Requests, set by the panel and cleared by the app once handled.
-  bool loadRequested = false;           ///< open sceneNames[sceneIndex]
-  bool resetRequested = false;          ///< rebuild the current scene with `settings`
-  bool stepRequested = false;           ///< one step while paused
-  bool settingsChanged = false;         ///< `settings` differ from the world's
+  bool loadRequested = false;    ///< open sceneNames[sceneIndex]
+  bool resetRequested = false;   ///< rebuild the current scene with `settings`
+  bool stepRequested = false;    ///< one step while paused
+  bool settingsChanged = false;  ///< `settings` differ from the world's
 };
 
 /// Draws the panel for this frame (between ImGui::NewFrame and ImGui::Render).

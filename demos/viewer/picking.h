@@ -25,11 +25,11 @@ inline constexpr double kPickDistance = 1000.0;
 
 struct Push {
   BodyId body;
-  Vec3 point = Vec3::Zero();       ///< m, world, where the ray hit
-  Vec3 centre = Vec3::Zero();      ///< m, the body's centre of mass when it was hit
-  Vec3 direction = Vec3::Zero();   ///< unit, the ray's
-  Vec3 force = Vec3::Zero();       ///< N, applied at `point` during the next step
-  Vec3 omegaBefore = Vec3::Zero(); ///< rad/s, before that step
+  Vec3 point = Vec3::Zero();        ///< m, world, where the ray hit
+  Vec3 centre = Vec3::Zero();       ///< m, the body's centre of mass when it was hit
+  Vec3 direction = Vec3::Zero();    ///< unit, the ray's
+  Vec3 force = Vec3::Zero();        ///< N, applied at `point` during the next step
+  Vec3 omegaBefore = Vec3::Zero();  ///< rad/s, before that step
 };
 
 /// Casts `ray`; on a dynamic body, adds the push force for the next step and says what it did.
@@ -50,7 +50,7 @@ public:
 
 private:
   std::optional<BodyId> body_;
-  Vec3 localAnchor_ = Vec3::Zero();   ///< m, body frame, relative to the centre of mass
+  Vec3 localAnchor_ = Vec3::Zero();  ///< m, body frame, relative to the centre of mass
   Vec3 planePoint_ = Vec3::Zero();
   Vec3 planeNormal_ = Vec3::UnitZ();
   Vec3 target_ = Vec3::Zero();

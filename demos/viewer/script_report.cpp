@@ -24,11 +24,11 @@ void reportClick(const World& world, const ScriptedClick& click, const std::opti
     std::printf(" body=none\n");
   } else {
     const Body& body = world.body(push->body);
-    std::printf(" body=%s point=%s centre=%s direction=%s force=%s omega_before=%s omega_after=%s\n",
-                demos::printable(body.name()).c_str(), triple(push->point).c_str(),
-                triple(push->centre).c_str(),
-                triple(push->direction).c_str(), triple(push->force).c_str(),
-                triple(push->omegaBefore).c_str(), triple(body.angularVelocity()).c_str());
+    std::printf(
+        " body=%s point=%s centre=%s direction=%s force=%s omega_before=%s omega_after=%s\n",
+        demos::printable(body.name()).c_str(), triple(push->point).c_str(),
+        triple(push->centre).c_str(), triple(push->direction).c_str(), triple(push->force).c_str(),
+        triple(push->omegaBefore).c_str(), triple(body.angularVelocity()).c_str());
   }
   std::fflush(stdout);
 }

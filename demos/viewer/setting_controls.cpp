@@ -21,8 +21,9 @@ std::string labelOf(std::string_view key, std::string_view unit) {
 
 template <typename Record>
 bool control(const Field<Record, int>& field, int& value) {
-  return ImGui::SliderInt(labelOf(field.key, field.unit).c_str(), &value, static_cast<int>(field.slider.low),
-                          static_cast<int>(field.slider.high), "%d", flagsOf(field.slider));
+  return ImGui::SliderInt(labelOf(field.key, field.unit).c_str(), &value,
+                          static_cast<int>(field.slider.low), static_cast<int>(field.slider.high),
+                          "%d", flagsOf(field.slider));
 }
 
 template <typename Record>

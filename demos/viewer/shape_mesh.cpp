@@ -32,7 +32,9 @@ MeshData unitSphere(int slices, int stacks) {
       addVertex(mesh, p, p);
     }
   }
-  const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
+  const auto at = [slices](int i, int j) {
+    return static_cast<std::uint32_t>(i * (slices + 1) + j);
+  };
   for (int i = 0; i < stacks; ++i) {
     for (int j = 0; j < slices; ++j) {
       addTriangle(mesh, at(i, j), at(i + 1, j), at(i + 1, j + 1));
@@ -67,9 +69,7 @@ MeshData unitCone(int slices) {
   MeshData mesh;
   constexpr double pi = std::numbers::pi;
   const Vec3 apex(0.0, 0.5, 0.0);
-  const auto rim = [](double azimuth) {
-    return Vec3(std::cos(azimuth), -0.5, -std::sin(azimuth));
-  };
+  const auto rim = [](double azimuth) { return Vec3(std::cos(azimuth), -0.5, -std::sin(azimuth)); };
   // For radius 1 and height 1 the outward slant normal is (cos a, 1, -sin a) / sqrt 2.
   const auto slantNormal = [](double azimuth) {
     return Vec3(std::cos(azimuth), 1.0, -std::sin(azimuth)).normalized();

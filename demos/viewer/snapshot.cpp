@@ -18,8 +18,7 @@ struct Snapshot::Context {
   bool framed = false;
 
   Context(int width, int height)
-      : window(GlWindow::Options{64, 64, "tumble --png", false, false}),
-        capture(width, height) {}
+      : window(GlWindow::Options{64, 64, "tumble --png", false, false}), capture(width, height) {}
 };
 
 Snapshot::Snapshot(int width, int height) {

@@ -1,7 +1,7 @@
 #pragma once
 // Offscreen pictures of a world for the headless `tumble run --png`: a hidden window supplies the
-// OpenGL context, the viewer's renderer draws the world from the camera the viewer would start with.
-// Built without the viewer's libraries, constructing one throws tumble::Error saying so.
+// OpenGL context, the viewer's renderer draws the world from the camera the viewer would start
+// with. Built without the viewer's libraries, constructing one throws tumble::Error saying so.
 
 #include <filesystem>
 #include <memory>

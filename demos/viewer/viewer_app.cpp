@@ -210,10 +210,12 @@ void onScroll(GLFWwindow* window, double, double dy) {
 
 ViewerApp::ViewerApp(const ViewerOptions& options) : state_(std::make_unique<State>(options)) {
   State& s = *state_;
-  for (const catalog::SceneEntry& entry : catalog::scenes()) s.panel.sceneNames.push_back(entry.name);
+  for (const catalog::SceneEntry& entry : catalog::scenes())
+    s.panel.sceneNames.push_back(entry.name);
   const std::filesystem::path file = demos::resolveScene(options.scene);
   const auto found = std::find(s.panel.sceneNames.begin(), s.panel.sceneNames.end(), options.scene);
-  s.panel.sceneIndex = found == s.panel.sceneNames.end() ? -1 : int(found - s.panel.sceneNames.begin());
+  s.panel.sceneIndex =
+      found == s.panel.sceneNames.end() ? -1 : int(found - s.panel.sceneNames.begin());
   s.panel.toggles = options.draw;
   s.open(file);
 
@@ -269,7 +271,9 @@ int ViewerApp::run() {
     s.beginUi();
     std::vector<std::pair<ScriptedClick, std::optional<Push>>> pushes;
     for (const ScriptedClick& click : s.options.clicks) {
-      if (click.frame == frame) pushes.emplace_back(click, pushBody(*s.world, s.rayAt(click.x, click.y), s.panel.clickForce));
+      if (click.frame == frame)
+        pushes.emplace_back(click,
+                            pushBody(*s.world, s.rayAt(click.x, click.y), s.panel.clickForce));
     }
     if (!s.step()) {
       std::fprintf(stderr, "tumble-viewer: frame %d: %s\n", frame, s.panel.message.c_str());

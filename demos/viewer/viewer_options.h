@@ -19,14 +19,14 @@ struct ScriptedClick {
 };
 
 struct ViewerOptions {
-  std::string scene = "tutorial";          ///< a built-in scene's name or a .json path
-  int width = 1280;                        ///< pixels
-  int height = 720;                        ///< pixels
-  std::optional<int> frames;               ///< run this many frames, one step each, then exit
-  std::optional<std::string> screenshot;   ///< PNG of the last frame (needs --frames)
-  std::vector<ScriptedClick> clicks;       ///< pushes as a left click would (needs --frames)
-  bool panel = true;                       ///< --no-panel hides the ImGui panel
-  DebugToggles draw;                       ///< --draw contacts,aabbs,velocities,angular,com
+  std::string scene = "tutorial";         ///< a built-in scene's name or a .json path
+  int width = 1280;                       ///< pixels
+  int height = 720;                       ///< pixels
+  std::optional<int> frames;              ///< run this many frames, one step each, then exit
+  std::optional<std::string> screenshot;  ///< PNG of the last frame (needs --frames)
+  std::vector<ScriptedClick> clicks;      ///< pushes as a left click would (needs --frames)
+  bool panel = true;                      ///< --no-panel hides the ImGui panel
+  DebugToggles draw;                      ///< --draw contacts,aabbs,velocities,angular,com
 };
 
 /// Declares the options tumble-viewer takes, for parsing and for --help.

@@ -42,7 +42,8 @@ ImpulseSolver::Row makeRow(const Body& a, const Body& b, const Vec3& leverA, con
 }
 
 double angularEffectiveMass(const Body& a, const Body& b, const Vec3& axis) {
-  const double k = axis.dot(a.inverseInertiaWorld() * axis) + axis.dot(b.inverseInertiaWorld() * axis);
+  const double k =
+      axis.dot(a.inverseInertiaWorld() * axis) + axis.dot(b.inverseInertiaWorld() * axis);
   return k > 0.0 ? 1.0 / k : 0.0;
 }
 
@@ -91,9 +92,11 @@ double impactSpeed(double normalAcceleration, double normalVelocity, double sepa
 // coupled 2x2 block, which never overshoots while sticking.
 double frictionMass(const Body& a, const Body& b, const ImpulseSolver::Row& first,
                     const ImpulseSolver::Row& second) {
-  const double linear = (a.isDynamic() ? a.inverseMass() : 0.0) + (b.isDynamic() ? b.inverseMass() : 0.0);
+  const double linear =
+      (a.isDynamic() ? a.inverseMass() : 0.0) + (b.isDynamic() ? b.inverseMass() : 0.0);
   const double k11 = linear + first.crossA.dot(first.angularA) + first.crossB.dot(first.angularB);
-  const double k22 = linear + second.crossA.dot(second.angularA) + second.crossB.dot(second.angularB);
+  const double k22 =
+      linear + second.crossA.dot(second.angularA) + second.crossB.dot(second.angularB);
   const double k12 = first.crossA.dot(second.angularA) + first.crossB.dot(second.angularB);
   const double largest = 0.5 * (k11 + k22) + std::hypot(0.5 * (k11 - k22), k12);
   return largest > 0.0 ? 1.0 / largest : 0.0;
@@ -141,9 +144,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
                                   settings.contactDampingRatio, h);
   // Against an immovable body the whole effective mass is on one side, so the same spring is
   // half as stiff for the pair: doubling the rate keeps ground contacts as firm as the rest.
-  staticSoftness_ = makeSoftness(std::min(2.0 * settings.contactHertz,
-                                          2.0 * kMaxHertzPerSubstepRate / h),
-                                 settings.contactDampingRatio, h);
+  staticSoftness_ =
+      makeSoftness(std::min(2.0 * settings.contactHertz, 2.0 * kMaxHertzPerSubstepRate / h),
+                   settings.contactDampingRatio, h);
   const double splitContact = splitDepth(contactSoftness_, h);
   const double splitStatic = splitDepth(staticSoftness_, h);
   bodies_ = bodies;
@@ -164,7 +167,8 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   const Split split{splitContact, splitStatic};
   for (collision::Manifold& m : manifolds) {
     // A manifold's owners are live bodies: the world drops a body's manifolds with it.
-    TUMBLE_ASSERT(bodies[static_cast<std::size_t>(m.ownerA >> 32)] && bodies[static_cast<std::size_t>(m.ownerB >> 32)]);
+    TUMBLE_ASSERT(bodies[static_cast<std::size_t>(m.ownerA >> 32)] &&
+                  bodies[static_cast<std::size_t>(m.ownerB >> 32)]);
     TUMBLE_ASSERT(m.pointCount <= collision::kMaxManifoldPoints);
     const Body& a = *bodies[static_cast<std::size_t>(m.ownerA >> 32)];
     const Body& b = *bodies[static_cast<std::size_t>(m.ownerB >> 32)];
@@ -236,7 +240,8 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     p.leverB = b->orientation() * cp.localB;
     p.separation = -cp.depth;
     const Vec3* directions[3] = {&c.normal, &c.tangent[0], &c.tangent[1]};
-    for (std::size_t r = 0; r < 3; ++r) p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
+    for (std::size_t r = 0; r < 3; ++r)
+      p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
     p.normalMass = rowMass(*a, *b, p.rows[0]);
     p.normalImpulse = cp.normalImpulse;
     p.softness = springFor(p.normalMass, p.normalImpulse);
@@ -244,10 +249,11 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     p.tangentImpulse[1] = cp.tangentImpulse[1];
     p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
     // Only the sequential impulse variant reads it: the soft step resolves impacts itself.
-    p.approachSpeed = softStep ? 0.0
-                               : impactSpeed(c.normalGravity,
-                                             relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal),
-                                             -cp.depth);
+    p.approachSpeed =
+        softStep
+            ? 0.0
+            : impactSpeed(c.normalGravity,
+                          relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal), -cp.depth);
   }
   c.centreLeverA.setZero();
   c.centreLeverB.setZero();
@@ -362,9 +368,11 @@ ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) con
 // The separation is tracked to first order in the bodies' motion since prepare, with lever arms
 // fixed in world space. Rotating the body-fixed anchors instead would make a rolling sphere's
 // anchor climb R (1 - cos(w t)) off the ground within a step, and its contact go slack.
-double ImpulseSolver::currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare) {
+double ImpulseSolver::currentSeparation(const Motion& m, const Row& normalRow,
+                                        double separationAtPrepare) {
   // (turn x r) . n = turn . (r x n).
-  return separationAtPrepare + m.normalShift + m.turnB.dot(normalRow.crossB) - m.turnA.dot(normalRow.crossA);
+  return separationAtPrepare + m.normalShift + m.turnB.dot(normalRow.crossB) -
+         m.turnA.dot(normalRow.crossA);
 }
 
 std::optional<double> ImpulseSolver::departureSpeed(const Constraint& c, double separation,
@@ -405,20 +413,24 @@ void ImpulseSolver::resolveImpacts(double h) {
         const Point& p = c.points[i];
         separation[i] = currentSeparation(motion, p.rows[0], p.separation);
         const double vn = relativeVelocity(*c.a, *c.b, p.leverA, p.leverB).dot(c.normal);
-        everyPointImpacts = everyPointImpacts && departureSpeed(c, separation[i], vn, h).has_value();
+        everyPointImpacts =
+            everyPointImpacts && departureSpeed(c, separation[i], vn, h).has_value();
       }
       if (c.pointCount > 1 && everyPointImpacts) {
         // A face landing flat meets the floor at all its points at once: one impulse at their
         // centroid bounces it without the spin that resolving one corner first would give it.
         double meanSeparation = 0.0;
-        for (std::size_t i = 0; i < c.pointCount; ++i) meanSeparation += separation[i] / double(c.pointCount);
-        const double vn = relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
+        for (std::size_t i = 0; i < c.pointCount; ++i)
+          meanSeparation += separation[i] / double(c.pointCount);
+        const double vn =
+            relativeVelocity(*c.a, *c.b, c.centreLeverA, c.centreLeverB).dot(c.normal);
         if (const std::optional<double> departure = departureSpeed(c, meanSeparation, vn, h)) {
           // The masses of now: applyImpulse turns the bodies with their current inertia, and
           // only the matching mass makes the bounce exact and never add energy.
           const double mass = effectiveMass(*c.a, *c.b, c.centreLeverA, c.centreLeverB, c.normal);
           const double share = (*departure - vn) * mass / double(c.pointCount);
-          for (std::size_t i = 0; i < c.pointCount; ++i) applyImpulse(c, c.points[i], share * c.normal);
+          for (std::size_t i = 0; i < c.pointCount; ++i)
+            applyImpulse(c, c.points[i], share * c.normal);
           anyImpact = true;
         }
       }
@@ -452,11 +464,13 @@ void ImpulseSolver::warmStart() {
       const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
       if (a.isDynamic()) {
         a.linearVelocity_ -= a.inverseMass() * impulse;
-        a.angularVelocity_ -= j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
+        a.angularVelocity_ -=
+            j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
       }
       if (b.isDynamic()) {
         b.linearVelocity_ += b.inverseMass() * impulse;
-        b.angularVelocity_ += j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
+        b.angularVelocity_ +=
+            j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
       }
     }
   }
@@ -488,7 +502,8 @@ void ImpulseSolver::solve(double h, bool useBias) {
       const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
       Point& p = c.points[i];
       const double separation = currentSeparation(motion, p.rows[0], p.separation);
-      auto [bias, massScale, impulseScale] = normalTarget(c, p.softness, separation, inverseH, useBias);
+      auto [bias, massScale, impulseScale] =
+          normalTarget(c, p.softness, separation, inverseH, useBias);
       if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
         // The classic solver folds restitution into the velocity target.
         bias = std::min(bias, c.restitution * p.approachSpeed);
@@ -519,15 +534,17 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   const Vec3 linear = b.linearVelocity() - a.linearVelocity();
   const Row& first = p.rows[1];
   const Row& second = p.rows[2];
-  const double slip[2] = {
-      c.tangent[0].dot(linear) + first.crossB.dot(b.angularVelocity()) - first.crossA.dot(a.angularVelocity()),
-      c.tangent[1].dot(linear) + second.crossB.dot(b.angularVelocity()) - second.crossA.dot(a.angularVelocity())};
+  const double slip[2] = {c.tangent[0].dot(linear) + first.crossB.dot(b.angularVelocity()) -
+                              first.crossA.dot(a.angularVelocity()),
+                          c.tangent[1].dot(linear) + second.crossB.dot(b.angularVelocity()) -
+                              second.crossA.dot(a.angularVelocity())};
   const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * slip[0],
                             p.tangentImpulse[1] - p.frictionMass * slip[1]};
   // Squared, so that a sticking point (the common case) needs no square root.
   const double lengthSq = wanted[0] * wanted[0] + wanted[1] * wanted[1];
   const double scale = lengthSq > bound * bound ? bound / std::sqrt(lengthSq) : 1.0;
-  const double delta[2] = {scale * wanted[0] - p.tangentImpulse[0], scale * wanted[1] - p.tangentImpulse[1]};
+  const double delta[2] = {scale * wanted[0] - p.tangentImpulse[0],
+                           scale * wanted[1] - p.tangentImpulse[1]};
   p.tangentImpulse[0] += delta[0];
   p.tangentImpulse[1] += delta[1];
   // Both rows at once: one read and one write of each body's velocities.
@@ -542,9 +559,9 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   }
 }
 
-ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, const Softness& softness,
-                                                       double separation, double inverseH,
-                                                       bool useBias) const {
+ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c,
+                                                        const Softness& softness, double separation,
+                                                        double inverseH, bool useBias) const {
   if (separation > 0.0) {
     // Speculative: the bodies may close the gap this substep, but not more.
     return {separation * inverseH, 1.0, 0.0};
@@ -555,7 +572,7 @@ ImpulseSolver::NormalTarget ImpulseSolver::normalTarget(const Constraint& c, con
 }
 
 ImpulseSolver::NormalTarget ImpulseSolver::pushTarget(const Softness& soft, double separation,
-                                                     double inverseH) const {
+                                                      double inverseH) const {
   if (settings_.contactSolver == tumble::ContactSolver::SoftStep) {
     return {std::max(soft.biasRate * separation, -settings_.maxPushVelocity), soft.massScale,
             soft.impulseScale};
@@ -584,7 +601,8 @@ double ImpulseSolver::splitDepth(const Softness& softness, double h) const {
                                    : std::numeric_limits<double>::infinity();
 }
 
-double ImpulseSolver::pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const {
+double ImpulseSolver::pushRowVelocity(const Constraint& c, const Vec3& direction,
+                                      const Row& row) const {
   const Push& a = push_[c.slotA];
   const Push& b = push_[c.slotB];
   return direction.dot(b.linear - a.linear) + row.crossB.dot(b.angular) - row.crossA.dot(a.angular);
@@ -606,7 +624,8 @@ void ImpulseSolver::applyPushImpulse(const Constraint& c, const Vec3& direction,
 
 bool ImpulseSolver::mayPush(const Constraint& c, double dt) {
   double deepest = 0.0;
-  for (std::size_t i = 0; i < c.pointCount; ++i) deepest = std::max(deepest, -c.points[i].separation);
+  for (std::size_t i = 0; i < c.pointCount; ++i)
+    deepest = std::max(deepest, -c.points[i].separation);
   // The fastest any point of the pair can close the contact this step, from the velocities of
   // now and the relative gravity; an impact later in the step can beat it, and then the velocity
   // rows hold the overlap until the next step's push takes it.
@@ -616,8 +635,8 @@ bool ImpulseSolver::mayPush(const Constraint& c, double dt) {
     reachB = std::max(reachB, c.points[i].leverB.norm());
   }
   const double closing = (c.b->linearVelocity() - c.a->linearVelocity()).norm() +
-                         c.a->angularVelocity().norm() * reachA + c.b->angularVelocity().norm() * reachB +
-                         std::abs(c.normalGravity) * dt;
+                         c.a->angularVelocity().norm() * reachA +
+                         c.b->angularVelocity().norm() * reachB + std::abs(c.normalGravity) * dt;
   return deepest + closing * dt > c.splitDepth;
 }
 
@@ -676,11 +695,11 @@ void ImpulseSolver::applyPush(double h) {
   }
 }
 
-void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias) {
+void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inverseH,
+                                bool useBias) {
   // The whole manifold as one row at the centroid of its points: it carries the bulk of a load
   // (a stack's weight) symmetrically in one go, leaving the per-point rows only the balance.
-  const double separation =
-      currentSeparation(motion, c.centreRow, c.centreSeparation);
+  const double separation = currentSeparation(motion, c.centreRow, c.centreSeparation);
   double accumulated = 0.0;
   for (std::size_t i = 0; i < c.pointCount; ++i) accumulated += c.points[i].normalImpulse;
   const auto [bias, massScale, impulseScale] =

@@ -67,12 +67,13 @@ public:
 private:
   struct Point {
     Vec3 leverA = Vec3::Zero(), leverB = Vec3::Zero();  // m, world, from each centre of mass
-    double separation = 0.0;  // m, at prepare: -depth
+    double separation = 0.0;                            // m, at prepare: -depth
     double normalMass = 0.0;
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double pushImpulse = 0.0;  // N s, of the split impulse, this substep only
-    Softness softness;         // the manifold's; between moving bodies stiffened for the point's load
+    // the manifold's; between moving bodies stiffened for the point's load
+    Softness softness;
     // m/s, normal relative velocity at prepare, carried to the surface under gravity (negative
     // approaching): the sequential impulse variant's restitution target.
     double approachSpeed = 0.0;
@@ -98,7 +99,7 @@ private:
     const Softness* softness;
     // m: overlaps deeper than this are pushed out by the split impulse (see splitDepth()).
     double splitDepth;
-    std::uint32_t slotA, slotB;  // the bodies' slots, indexing push_
+    std::uint32_t slotA, slotB;       // the bodies' slots, indexing push_
     Vec3 centreLeverA, centreLeverB;  // m, world, from each centre of mass to the points' centroid
     double centreMass;                // effective mass of a push at the centroid
     // The normal row at the centroid, and the points' mean separation at prepare (m): every
@@ -157,11 +158,12 @@ private:
   /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
   /// speed at the surface, both carried between the surface and `separation` (m) by the
   /// bodies' relative gravity, so the bounce is as if it happened at the surface.
-  std::optional<double> departureSpeed(const Constraint& c, double separation, double normalVelocity,
-                                       double h) const;
+  std::optional<double> departureSpeed(const Constraint& c, double separation,
+                                       double normalVelocity, double h) const;
   /// The separation of a row's point (m), from its separation at prepare: its normal row's
   /// angular parts r x n turn the bodies' small rotations into the point's motion along n.
-  static double currentSeparation(const Motion& m, const Row& normalRow, double separationAtPrepare);
+  static double currentSeparation(const Motion& m, const Row& normalRow,
+                                  double separationAtPrepare);
 
   /// A body's push velocity (m/s and rad/s, world), and how far its contact points lie from its
   /// centre of mass (m), which turns the angular part into a speed at the surface.
@@ -178,8 +180,8 @@ private:
   std::vector<Constraint> constraints_;
   std::vector<Point> points_;  // the constraints' points, each constraint's together, in order
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
-  std::span<Body* const> bodies_;  // by slot, as given to prepare, for this step
-  std::vector<Push> push_;         // by slot
+  std::span<Body* const> bodies_;      // by slot, as given to prepare, for this step
+  std::vector<Push> push_;             // by slot
   /// A body's pose at prepare (known: some constraint reads it and it is not static), and how
   /// far it has moved and turned since, as of the last measureMotion.
   struct Start {
@@ -190,11 +192,11 @@ private:
   struct BodyMotion {
     Vec3 shift = Vec3::Zero(), turn = Vec3::Zero();
   };
-  std::vector<Start> starts_;             // by slot
-  std::vector<BodyMotion> motion_;        // by slot; zero for static bodies
+  std::vector<Start> starts_;               // by slot
+  std::vector<BodyMotion> motion_;          // by slot; zero for static bodies
   std::vector<std::uint32_t> movingSlots_;  // the slots with a known start, in first-use order
-  bool anyRestitution_ = false;           // whether any constraint can bounce
-  bool anyDeep_ = false;           // whether this substep's solvePush found a point to push
+  bool anyRestitution_ = false;             // whether any constraint can bounce
+  bool anyDeep_ = false;  // whether this substep's solvePush found a point to push
   std::size_t pointCount_ = 0;
   std::uint64_t pass_ = 0;
   std::uint64_t passAtPrepare_ = 0;

@@ -23,7 +23,8 @@ void checkField(const Field<Record, double>& field, double value) {
 
 template <typename Record>
 void checkField(const Field<Record, int>& field, int value) {
-  if (!field.range.contains(value)) throwField(field.key, value, rangeRequirement(field.range, true));
+  if (!field.range.contains(value))
+    throwField(field.key, value, rangeRequirement(field.range, true));
 }
 
 template <typename Record>

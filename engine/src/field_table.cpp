@@ -25,11 +25,13 @@ std::string lowEnd(const Range& range) {
 }  // namespace
 
 std::string rangeRequirement(const Range& range, bool wholeNumber) {
-  if (wholeNumber) return "must be a whole number from " + lowEnd(range) + " to " + whole(range.high);
+  if (wholeNumber)
+    return "must be a whole number from " + lowEnd(range) + " to " + whole(range.high);
   const bool low = std::isfinite(range.low), high = std::isfinite(range.high);
   if (!low && !high) return "must be a finite number";
   if (low && !high && range.low == 0.0) {
-    return range.lowOpen ? "must be a finite number greater than zero" : "must be a finite number, zero or more";
+    return range.lowOpen ? "must be a finite number greater than zero"
+                         : "must be a finite number, zero or more";
   }
   if (low && high && !range.lowOpen && !range.highOpen) {
     return "must lie in [" + number(range.low) + ", " + number(range.high) + "]";

@@ -77,7 +77,6 @@ void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, i
   q[k] = hc * qk - hs * qj;
 }
 
-
 // The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
 // rate L_i / I_i, and the body-frame momentum turns the opposite way, so world L is untouched.
 void rotateAboutPrincipalAxis(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
@@ -138,8 +137,10 @@ void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principal
   const int smallest = byMoment[0], median = byMoment[1], largest = byMoment[2];
   const double reference = principalInertia[median];
   // 1/I_i - 1/I_m, written so that nearly equal moments do not cancel.
-  const double outerRate = (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
-  const double innerRate = (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
+  const double outerRate =
+      (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
+  const double innerRate =
+      (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
 
   Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
   double middleWeight = 1.0;

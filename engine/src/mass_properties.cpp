@@ -12,7 +12,8 @@ namespace {
 
 void requirePositive(double value, const char* field, const char* what) {
   if (!std::isfinite(value) || value <= 0.0) {
-    detail::throwField(field, value, std::string(what) + " must be a finite number greater than zero");
+    detail::throwField(field, value,
+                       std::string(what) + " must be a finite number greater than zero");
   }
 }
 
@@ -21,8 +22,7 @@ void requireMassInRange(double mass, const std::string& field, double value) {
   if (mass < kMinMass || mass > kMaxMass) {
     std::ostringstream reason;
     reason << "gives a mass of " << std::setprecision(17) << mass << std::setprecision(6)
-           << " kg, outside the accepted ["
-           << kMinMass << ", " << kMaxMass << "] kg";
+           << " kg, outside the accepted [" << kMinMass << ", " << kMaxMass << "] kg";
     detail::throwField(field, value, reason.str());
   }
 }
@@ -34,8 +34,8 @@ void requireMomentsInRange(const Vec3& moments, const std::string& field, double
     if (!(moments[i] >= kMinMoment && moments[i] <= kMaxMoment)) {
       std::ostringstream reason;
       reason << "gives a principal moment of " << std::setprecision(17) << moments[i]
-             << std::setprecision(6) << " kg m^2 about axis " << i << ", outside the accepted [" << kMinMoment << ", "
-             << kMaxMoment << "] kg m^2";
+             << std::setprecision(6) << " kg m^2 about axis " << i << ", outside the accepted ["
+             << kMinMoment << ", " << kMaxMoment << "] kg m^2";
       detail::throwField(field, value, reason.str());
     }
   }
@@ -44,8 +44,9 @@ void requireMomentsInRange(const Vec3& moments, const std::string& field, double
 // Only a sphere can be a thin shell; every other shape's formula is a solid's.
 void requireSolid(const collision::Shape& shape, MassDistribution distribution) {
   if (distribution == MassDistribution::ThinShell) {
-    throw Error(std::string("mass_distribution = thin_shell: only a sphere can be a thin shell, not a ") +
-                collision::shapeName(shape));
+    throw Error(
+        std::string("mass_distribution = thin_shell: only a sphere can be a thin shell, not a ") +
+        collision::shapeName(shape));
   }
 }
 

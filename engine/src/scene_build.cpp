@@ -21,7 +21,8 @@ namespace {
 
 // A body's error, headed by its index and followed by its name when that is fit to print (a name
 // that was itself refused is already in the message, quoted with escapes).
-SceneError bodyError(const std::string& source, std::size_t index, const BodyDef& def, const Error& e) {
+SceneError bodyError(const std::string& source, std::size_t index, const BodyDef& def,
+                     const Error& e) {
   std::string reason = e.what();
   if (!def.name.empty() && collision::detail::textProblem(def.name, kMaxSceneNameBytes).empty()) {
     reason += " (body '" + def.name + "')";
@@ -65,9 +66,11 @@ std::unique_ptr<World> buildWorld(const Scene& scene) {
   // The name heads every message below, so it must be fit to print first.
   if (const std::string problem = collision::detail::textProblem(scene.name, kMaxSceneNameBytes);
       !problem.empty()) {
-    throw SceneError("scene", "name", problem + ", got " + collision::detail::quotedForMessage(scene.name));
+    throw SceneError("scene", "name",
+                     problem + ", got " + collision::detail::quotedForMessage(scene.name));
   }
-  return detail::buildSceneWorld(scene, scene.name.empty() ? "scene" : "scene '" + scene.name + "'");
+  return detail::buildSceneWorld(scene,
+                                 scene.name.empty() ? "scene" : "scene '" + scene.name + "'");
 }
 
 }  // namespace tumble

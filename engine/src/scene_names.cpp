@@ -22,6 +22,8 @@ std::optional<DampingModel> dampingModelFromName(std::string_view name) {
   return enumFromName<DampingModel>(name);
 }
 std::string_view bodyTypeName(BodyType type) { return nameOf(type); }
-std::optional<BodyType> bodyTypeFromName(std::string_view name) { return enumFromName<BodyType>(name); }
+std::optional<BodyType> bodyTypeFromName(std::string_view name) {
+  return enumFromName<BodyType>(name);
+}
 
 }  // namespace tumble

@@ -17,9 +17,9 @@
 #include <nlohmann/json.hpp>
 
 #include "scene_build.h"
-#include "tumble/internal/validation.h"
 #include "tumble/body_def_fields.h"
 #include "tumble/enum_names.h"
+#include "tumble/internal/validation.h"
 #include "tumble/scene.h"
 #include "tumble/world_settings_fields.h"
 
@@ -67,7 +67,8 @@ public:
     requireObject(root, "", {"format", "name", "description", "world", "bodies"});
     Scene scene;
     const Json* format = find(root, "format");
-    if (!format) fail("format", "missing required key (expected \"" + std::string(kSceneFormat) + "\")");
+    if (!format)
+      fail("format", "missing required key (expected \"" + std::string(kSceneFormat) + "\")");
     if (string(*format, "format") != kSceneFormat) {
       fail("format", "unsupported format " + quoted(format->get<std::string>()) +
                          " (this version reads \"" + std::string(kSceneFormat) + "\")");
@@ -90,7 +91,8 @@ public:
         if (const auto [first, added] = firstWithName.emplace(name, i); !added) {
           fail(child(element("bodies", i), "name"),
                "duplicate name " + quoted(name) + ", already given to " +
-                   element("bodies", first->second) + " (body names in a scene file must be unique)");
+                   element("bodies", first->second) +
+                   " (body names in a scene file must be unique)");
         }
       }
     }
@@ -111,14 +113,16 @@ private:
     if (const Json* v = find(world, "dt")) {
       scene.dt = positive(*v, child(path, "dt"));
       if (scene.dt > kMaxTimeStep) {
-        fail(child(path, "dt"), "must be at most " + formatNumber(kMaxTimeStep) + " s, got " +
-                                    formatNumber(scene.dt));
+        fail(child(path, "dt"),
+             "must be at most " + formatNumber(kMaxTimeStep) + " s, got " + formatNumber(scene.dt));
       }
     }
-    if (const Json* v = find(world, "duration")) scene.duration = positive(*v, child(path, "duration"));
+    if (const Json* v = find(world, "duration"))
+      scene.duration = positive(*v, child(path, "duration"));
     forEachField(kWorldSettingsFields, [&](const auto& field) {
       if (field.stored == Stored::Never) return;
-      if (const Json* v = find(world, field.key)) field.of(scene.settings) = value(field, *v, child(path, field.key));
+      if (const Json* v = find(world, field.key))
+        field.of(scene.settings) = value(field, *v, child(path, field.key));
     });
   }
 
@@ -135,7 +139,8 @@ private:
 
   template <typename Record>
   int value(const Field<Record, int>& field, const Json& v, const std::string& path) const {
-    return wholeNumber(v, path, static_cast<int>(field.range.low), static_cast<int>(field.range.high));
+    return wholeNumber(v, path, static_cast<int>(field.range.low),
+                       static_cast<int>(field.range.high));
   }
 
   template <typename Record>
@@ -156,8 +161,8 @@ private:
   }
 
   template <typename Record>
-  std::optional<SplittingAxes> value(const Field<Record, std::optional<SplittingAxes>>&, const Json& v,
-                                     const std::string& path) const {
+  std::optional<SplittingAxes> value(const Field<Record, std::optional<SplittingAxes>>&,
+                                     const Json& v, const std::string& path) const {
     requireArray(v, path, 3);
     SplittingAxes axes{};
     for (std::size_t i = 0; i < 3; ++i) axes[i] = wholeNumber(v[i], element(path, i), 0, 2);
@@ -168,8 +173,15 @@ private:
   }
 
   BodyDef readBody(const Json& body, const std::string& path) const {
-    std::vector<std::string_view> keys{"name", "type", "shape", "mass", "density", "position",
-                                       "orientation", "linear_velocity", "angular_velocity"};
+    std::vector<std::string_view> keys{"name",
+                                       "type",
+                                       "shape",
+                                       "mass",
+                                       "density",
+                                       "position",
+                                       "orientation",
+                                       "linear_velocity",
+                                       "angular_velocity"};
     forEachField(kBodyDefFields, [&](const auto& field) { keys.push_back(field.key); });
     requireObject(body, path, keys);
     BodyDef def;
@@ -210,7 +222,8 @@ private:
   void readShape(const Json& shape, const std::string& path, BodyDef& def) const {
     if (!shape.is_object()) wrongType(shape, path, "an object");
     if (shape.size() != 1) {
-      fail(path, "needs exactly one of sphere, box, cone; got " + std::to_string(shape.size()) + " keys");
+      fail(path,
+           "needs exactly one of sphere, box, cone; got " + std::to_string(shape.size()) + " keys");
     }
     const std::string kind = shape.begin().key();
     const Json& params = shape.begin().value();
@@ -225,7 +238,8 @@ private:
       requireObject(params, at, {"half_extents", "size"});
       const Json* half = find(params, "half_extents");
       const Json* size = find(params, "size");
-      if (half && size) fail(child(at, "size"), "give exactly one of half_extents and size, not both");
+      if (half && size)
+        fail(child(at, "size"), "give exactly one of half_extents and size, not both");
       if (!half && !size) fail(at, "missing required key: half_extents or size");
       const Vec3 extents = half ? positiveVec3(*half, child(at, "half_extents"))
                                 : 0.5 * positiveVec3(*size, child(at, "size"));
@@ -286,10 +300,11 @@ private:
   int wholeNumber(const Json& value, const std::string& path, int low, int high) const {
     if (!value.is_number_integer()) wrongType(value, path, "a whole number");
     // Compare in the widest types so that a huge value cannot wrap into range.
-    const bool inRange = value.is_number_unsigned()
-                             ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(high) &&
-                                   value.get<std::uint64_t>() >= static_cast<std::uint64_t>(low)
-                             : value.get<std::int64_t>() >= low && value.get<std::int64_t>() <= high;
+    const bool inRange =
+        value.is_number_unsigned()
+            ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(high) &&
+                  value.get<std::uint64_t>() >= static_cast<std::uint64_t>(low)
+            : value.get<std::int64_t>() >= low && value.get<std::int64_t>() <= high;
     if (!inRange) {
       fail(path, "must be a whole number from " + std::to_string(low) + " to " +
                      std::to_string(high) + ", got " + value.dump());
@@ -319,9 +334,11 @@ private:
   static std::string quoted(std::string_view s) { return collision::detail::quotedForMessage(s); }
 
   void requireArray(const Json& value, const std::string& path, std::size_t size) const {
-    if (!value.is_array()) wrongType(value, path, "an array of " + std::to_string(size) + " numbers");
+    if (!value.is_array())
+      wrongType(value, path, "an array of " + std::to_string(size) + " numbers");
     if (value.size() != size) {
-      fail(path, "expected " + std::to_string(size) + " numbers, got " + std::to_string(value.size()));
+      fail(path,
+           "expected " + std::to_string(size) + " numbers, got " + std::to_string(value.size()));
     }
   }
 
@@ -395,7 +412,8 @@ public:
     return put(Json(value));
   }
   bool string(Json::string_t& value) { return put(Json(std::move(value))); }
-  bool binary(Json::binary_t& value) { return put(Json::binary(std::move(value))); }  // not in JSON text
+  // not in JSON text
+  bool binary(Json::binary_t& value) { return put(Json::binary(std::move(value))); }
   bool start_object(std::size_t /*unknown size*/) { return open(Json::object()); }
   bool start_array(std::size_t /*unknown size*/) { return open(Json::array()); }
   bool end_object() { return close(); }
@@ -416,14 +434,15 @@ public:
     // parse_error carries "at line L, column C"; out_of_range (a number too large) carries none.
     // The token nlohmann quotes may hold any byte of the file, hence printable.
     throw SceneError(source_, "",
-                     "malformed JSON: " + collision::detail::printable(withoutExceptionId(e.what())));
+                     "malformed JSON: " +
+                         collision::detail::printable(withoutExceptionId(e.what())));
   }
 
 private:
   struct Frame {
-    Json value;                             // the object or array being filled
-    std::unordered_set<std::string> keys{}; // an object's keys so far
-    std::string key{};                      // the member being read, in an object
+    Json value;                              // the object or array being filled
+    std::unordered_set<std::string> keys{};  // an object's keys so far
+    std::string key{};                       // the member being read, in an object
   };
 
   bool open(Json container) {
@@ -487,7 +506,8 @@ private:
 // Where byte `offset` of `text` lies, as "line L, column C" counting both from 1.
 std::string lineAndColumn(std::string_view text, std::size_t offset) {
   const std::string_view before = text.substr(0, offset);
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+  const std::size_t line =
+      1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
   const std::size_t lineStart = before.rfind('\n');
   const std::size_t column = lineStart == std::string_view::npos ? offset + 1 : offset - lineStart;
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
@@ -503,14 +523,16 @@ std::string sizeLimit() {
 Scene parseScene(std::string_view json, std::string_view sourceName) {
   const std::string source(sourceName);
   if (json.size() > kMaxSceneBytes) {
-    throw SceneError(source, "", std::to_string(json.size()) + " bytes, more than the " +
-                                     sizeLimit() + " a scene file may have");
+    throw SceneError(source, "",
+                     std::to_string(json.size()) + " bytes, more than the " + sizeLimit() +
+                         " a scene file may have");
   }
   // nlohmann stops at a NUL byte as at the end of the text, and would take whatever follows it
   // for nothing; a scene file is text, so any NUL is an error.
   if (const std::size_t nul = json.find('\0'); nul != std::string_view::npos) {
-    throw SceneError(source, "", "malformed JSON: NUL byte at " + lineAndColumn(json, nul) +
-                                     " (byte offset " + std::to_string(nul) + ")");
+    throw SceneError(source, "",
+                     "malformed JSON: NUL byte at " + lineAndColumn(json, nul) + " (byte offset " +
+                         std::to_string(nul) + ")");
   }
   DocumentBuilder builder(source);
   // Strict: anything but white space after the top-level value is a parse error.
@@ -525,14 +547,16 @@ Scene loadScene(const std::filesystem::path& file) {
   const std::string source = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw SceneError(source, "", std::filesystem::exists(file, ec) ? "not a regular file"
-                                                                  : "no such file");
+    throw SceneError(source, "",
+                     std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
   }
   // Refused before it is read, so that a huge file costs no memory; read in bounded pieces as
   // well, in case it grows meanwhile.
-  if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > kMaxSceneBytes) {
-    throw SceneError(source, "", std::to_string(size) + " bytes, more than the " + sizeLimit() +
-                                     " a scene file may have");
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec);
+      !ec && size > kMaxSceneBytes) {
+    throw SceneError(source, "",
+                     std::to_string(size) + " bytes, more than the " + sizeLimit() +
+                         " a scene file may have");
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(source, "", "cannot be opened for reading");

@@ -5,17 +5,17 @@
 // their defaults (kWorldSettingsFields says which are which).
 
 #include <cmath>
-#include <optional>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
-#include "tumble/internal/validation.h"
 #include "tumble/body_def_fields.h"
 #include "tumble/enum_names.h"
+#include "tumble/internal/validation.h"
 #include "tumble/scene.h"
 #include "tumble/world_settings_fields.h"
 
@@ -68,16 +68,24 @@ void requireReadableBodies(const std::vector<BodyDef>& bodies) {
 bool same(int a, int b) { return a == b; }
 bool same(bool a, bool b) { return a == b; }
 template <NamedEnum Enum>
-bool same(Enum a, Enum b) { return a == b; }
-bool same(const std::optional<SplittingAxes>& a, const std::optional<SplittingAxes>& b) { return a == b; }
+bool same(Enum a, Enum b) {
+  return a == b;
+}
+bool same(const std::optional<SplittingAxes>& a, const std::optional<SplittingAxes>& b) {
+  return a == b;
+}
 
 Json value(double v) { return v; }
 Json value(int v) { return v; }
 Json value(bool v) { return v; }
 Json value(const Vec3& v) { return array(v); }
 template <NamedEnum Enum>
-Json value(Enum v) { return nameOf(v); }
-Json value(const std::optional<SplittingAxes>& axes) { return Json::array({(*axes)[0], (*axes)[1], (*axes)[2]}); }
+Json value(Enum v) {
+  return nameOf(v);
+}
+Json value(const std::optional<SplittingAxes>& axes) {
+  return Json::array({(*axes)[0], (*axes)[1], (*axes)[2]});
+}
 
 Json worldJson(const Scene& scene) {
   const WorldSettings defaults;
@@ -116,7 +124,8 @@ Json shapeJson(const BodyDef& def, const std::string& path) {
 
 Json bodyJson(const BodyDef& def, const std::string& path) {
   if (def.massProperties) {
-    unsupported(path + ".mass_properties", "the scene format takes mass or density, not an inertia");
+    unsupported(path + ".mass_properties",
+                "the scene format takes mass or density, not an inertia");
   }
   const BodyDef d;
   Json body = Json::object();
@@ -131,8 +140,10 @@ Json bodyJson(const BodyDef& def, const std::string& path) {
   if (!same(q.w(), q0.w()) || !same(q.vec(), q0.vec())) {
     body["orientation"] = Json::array({q.w(), q.x(), q.y(), q.z()});
   }
-  if (!same(def.linearVelocity, d.linearVelocity)) body["linear_velocity"] = array(def.linearVelocity);
-  if (!same(def.angularVelocity, d.angularVelocity)) body["angular_velocity"] = array(def.angularVelocity);
+  if (!same(def.linearVelocity, d.linearVelocity))
+    body["linear_velocity"] = array(def.linearVelocity);
+  if (!same(def.angularVelocity, d.angularVelocity))
+    body["angular_velocity"] = array(def.angularVelocity);
   forEachField(kBodyDefFields, [&](const auto& field) {
     if (!same(field.of(def), field.of(d))) body[field.key] = field.of(def);
   });

@@ -37,8 +37,8 @@ Header readHeader(std::span<const std::byte> bytes, const std::string& source) {
       std::memcmp(bytes.data(), kMagic.data(), kMagic.size()) != 0) {
     if (bytes.size() < kMagic.size() &&
         std::memcmp(bytes.data(), kMagic.data(), bytes.size()) == 0) {
-      throw Error(source + ": truncated at byte " + std::to_string(bytes.size()) + " (the magic needs " +
-                  std::to_string(kMagic.size()) + " bytes)");
+      throw Error(source + ": truncated at byte " + std::to_string(bytes.size()) +
+                  " (the magic needs " + std::to_string(kMagic.size()) + " bytes)");
     }
     header.fail("bad magic: not a Tumble snapshot (it starts with \"TUMBSNAP\")");
   }
@@ -58,14 +58,17 @@ Header readHeader(std::span<const std::byte> bytes, const std::string& source) {
   return h;
 }
 
-[[noreturn]] void throwTruncated(const std::string& source, std::uint64_t size, std::uint64_t length) {
+[[noreturn]] void throwTruncated(const std::string& source, std::uint64_t size,
+                                 std::uint64_t length) {
   throw Error(source + ": truncated at byte " + std::to_string(size) + " (the header promises " +
-              std::to_string(length) + " payload bytes, " + std::to_string(size - kHeaderBytes) + " follow)");
+              std::to_string(length) + " payload bytes, " + std::to_string(size - kHeaderBytes) +
+              " follow)");
 }
 
-[[noreturn]] void throwTrailing(const std::string& source, std::uint64_t extra, std::uint64_t length) {
-  throw Error(source + ": header: " + std::to_string(extra) + " unexpected bytes after the payload's " +
-              std::to_string(length));
+[[noreturn]] void throwTrailing(const std::string& source, std::uint64_t extra,
+                                std::uint64_t length) {
+  throw Error(source + ": header: " + std::to_string(extra) +
+              " unexpected bytes after the payload's " + std::to_string(length));
 }
 
 void restoreFrom(World& world, std::span<const std::byte> bytes, const std::string& source) {
@@ -81,7 +84,9 @@ void restoreFrom(World& world, std::span<const std::byte> bytes, const std::stri
   detail::SnapshotCodec::decodeInto(world, in);
 }
 
-std::string describe(const std::filesystem::path& file) { return "snapshot '" + file.string() + "'"; }
+std::string describe(const std::filesystem::path& file) {
+  return "snapshot '" + file.string() + "'";
+}
 
 std::string systemError(int error) { return std::generic_category().message(error); }
 
@@ -129,7 +134,8 @@ std::size_t readUpTo(int fd, std::byte* data, std::size_t size, const std::strin
 // The file's bytes, read no further than its header allows: a file that claims or grows to
 // gigabytes costs no more memory than kMaxSnapshotBytes, and nothing but a regular file is opened,
 // so a FIFO or a device cannot block or feed the read forever.
-std::vector<std::byte> readSnapshotFile(const std::filesystem::path& file, const std::string& source) {
+std::vector<std::byte> readSnapshotFile(const std::filesystem::path& file,
+                                        const std::string& source) {
   struct stat status {};
   if (::stat(file.c_str(), &status) != 0) {
     throw Error(source + ": cannot be opened for reading (" + systemError(errno) + ")");
@@ -138,9 +144,11 @@ std::vector<std::byte> readSnapshotFile(const std::filesystem::path& file, const
     throw Error(source + ": cannot be opened for reading: it is " + fileKind(status.st_mode) +
                 ", not a regular file");
   }
-  // Non-blocking, so that a FIFO put there since the check cannot hold the open; fstat then sees it.
+  // Non-blocking, so that a FIFO put there since the check cannot hold the open; fstat then sees
+  // it.
   FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
-  if (fd.get() < 0) throw Error(source + ": cannot be opened for reading (" + systemError(errno) + ")");
+  if (fd.get() < 0)
+    throw Error(source + ": cannot be opened for reading (" + systemError(errno) + ")");
   if (::fstat(fd.get(), &status) != 0 || !S_ISREG(status.st_mode)) {
     throw Error(source + ": cannot be opened for reading: it stopped being a regular file");
   }
@@ -150,10 +158,12 @@ std::vector<std::byte> readSnapshotFile(const std::filesystem::path& file, const
   const Header header = readHeader(bytes, source);
   const std::size_t total = kHeaderBytes + static_cast<std::size_t>(header.length);
   bytes.resize(total + 1);  // one byte more tells a longer file apart
-  const std::size_t got = kHeaderBytes + readUpTo(fd.get(), bytes.data() + kHeaderBytes, header.length + 1, source);
+  const std::size_t got =
+      kHeaderBytes + readUpTo(fd.get(), bytes.data() + kHeaderBytes, header.length + 1, source);
   if (got < total) throwTruncated(source, got, header.length);
   if (got > total) {
-    const auto size = ::fstat(fd.get(), &status) == 0 ? static_cast<std::uint64_t>(status.st_size) : got;
+    const auto size =
+        ::fstat(fd.get(), &status) == 0 ? static_cast<std::uint64_t>(status.st_size) : got;
     throwTrailing(source, std::max<std::uint64_t>(size, got) - total, header.length);
   }
   bytes.resize(total);
@@ -177,12 +187,15 @@ void requireReplaceable(const std::filesystem::path& file, const std::string& so
 // A file beside `file` that did not exist before (O_EXCL), so that no other file, an older
 // temporary included, is ever truncated or renamed. Created with mode 0666 less the umask, as an
 // ordinary new file is.
-std::filesystem::path createTemporaryBeside(const std::filesystem::path& file, int& fd, const std::string& source) {
-  static thread_local std::mt19937_64 random{std::random_device{}() ^ static_cast<std::uint64_t>(::getpid())};
+std::filesystem::path createTemporaryBeside(const std::filesystem::path& file, int& fd,
+                                            const std::string& source) {
+  static thread_local std::mt19937_64 random{std::random_device{}() ^
+                                             static_cast<std::uint64_t>(::getpid())};
   int error = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
     char suffix[32];
-    std::snprintf(suffix, sizeof suffix, ".partial-%016llx", static_cast<unsigned long long>(random()));
+    std::snprintf(suffix, sizeof suffix, ".partial-%016llx",
+                  static_cast<unsigned long long>(random()));
     std::filesystem::path temporary = file;
     temporary += suffix;
     fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -190,7 +203,8 @@ std::filesystem::path createTemporaryBeside(const std::filesystem::path& file, i
     error = errno;
     if (error != EEXIST) break;
   }
-  throw Error(source + ": cannot be written (cannot create a temporary file beside it: " + systemError(error) + ")");
+  throw Error(source + ": cannot be written (cannot create a temporary file beside it: " +
+              systemError(error) + ")");
 }
 
 void writeAll(int fd, const std::vector<std::byte>& bytes, const std::string& source) {
@@ -198,7 +212,8 @@ void writeAll(int fd, const std::vector<std::byte>& bytes, const std::string& so
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw Error(source + ": cannot be written (" + systemError(n < 0 ? errno : EIO) + ")");
+    if (n <= 0)
+      throw Error(source + ": cannot be written (" + systemError(n < 0 ? errno : EIO) + ")");
     done += static_cast<std::size_t>(n);
   }
 }
@@ -211,7 +226,8 @@ std::vector<std::byte> saveSnapshot(const World& world) {
   const std::vector<std::byte>& body = payload.bytes();
   if (body.size() > kMaxPayloadBytes) {
     throw Error("snapshot: the world's state needs " + std::to_string(body.size() + kHeaderBytes) +
-                " bytes, more than the " + std::to_string(kMaxSnapshotBytes) + " a snapshot may hold");
+                " bytes, more than the " + std::to_string(kMaxSnapshotBytes) +
+                " a snapshot may hold");
   }
   detail::ByteWriter out;
   for (char c : kMagic) out.u8(static_cast<std::uint8_t>(c));
@@ -239,9 +255,11 @@ void saveSnapshot(const World& world, const std::filesystem::path& file) {
   try {
     writeAll(fd.get(), bytes, source);
     // On disk before the rename, so that a crash cannot leave an empty file in the old one's place.
-    if (::fsync(fd.get()) != 0) throw Error(source + ": cannot be written (" + systemError(errno) + ")");
+    if (::fsync(fd.get()) != 0)
+      throw Error(source + ": cannot be written (" + systemError(errno) + ")");
     if (!fd.close()) throw Error(source + ": cannot be written (" + systemError(errno) + ")");
-    requireReplaceable(file, source);  // again: the write took time, and something may have moved in
+    // again: the write took time, and something may have moved in
+    requireReplaceable(file, source);
     if (::rename(temporary.c_str(), file.c_str()) != 0) {
       throw Error(source + ": cannot be written (" + systemError(errno) + ")");
     }

@@ -3,10 +3,10 @@
 // back is the very value written, sign of zero and all.
 
 #include <bit>
-#include <utility>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tumble/error.h"
@@ -128,8 +128,9 @@ private:
   [[noreturn]] void truncated(std::size_t wanted, const std::string& what) const {
     throw Error(source_ + ": truncated at byte " + std::to_string(base_ + size_) + " (" +
                 (section_.empty() ? std::string() : section_ + ": ") +
-                (what.empty() ? "" : what + ", ") + "byte " + std::to_string(offset()) + " on needs " +
-                std::to_string(wanted) + " bytes, " + std::to_string(remaining()) + " remain)");
+                (what.empty() ? "" : what + ", ") + "byte " + std::to_string(offset()) +
+                " on needs " + std::to_string(wanted) + " bytes, " + std::to_string(remaining()) +
+                " remain)");
   }
   std::uint64_t little(int count) {
     need(static_cast<std::size_t>(count));

@@ -55,7 +55,9 @@ void put(ByteWriter& out, int v) { out.i32(v); }
 void put(ByteWriter& out, bool v) { out.boolean(v); }
 void put(ByteWriter& out, const Vec3& v) { out.vec3(v); }
 template <NamedEnum Enum>
-void put(ByteWriter& out, Enum v) { out.u8(static_cast<std::uint8_t>(v)); }
+void put(ByteWriter& out, Enum v) {
+  out.u8(static_cast<std::uint8_t>(v));
+}
 void put(ByteWriter& out, const std::optional<SplittingAxes>& axes) {
   out.boolean(axes.has_value());
   for (int axis : axes.value_or(SplittingAxes{0, 1, 2})) out.i32(axis);
@@ -142,7 +144,8 @@ template <typename Enum>
 Enum readEnum(ByteReader& in, int last, std::string_view field) {
   const int v = in.u8();
   if (v > last) {
-    in.fail(std::string(field) + " = " + std::to_string(v) + ": must be 0 to " + std::to_string(last));
+    in.fail(std::string(field) + " = " + std::to_string(v) + ": must be 0 to " +
+            std::to_string(last));
   }
   return static_cast<Enum>(v);
 }
@@ -156,30 +159,41 @@ collision::Shape readShape(ByteReader& in) {
       const double radius = in.f64();
       return collision::Cone{radius, in.f64()};
     }
-    default: in.fail("shape kind = " + std::to_string(kind) + ": must be 0 (sphere), 1 (box) or 2 (cone)");
+    default:
+      in.fail("shape kind = " + std::to_string(kind) + ": must be 0 (sphere), 1 (box) or 2 (cone)");
   }
 }
 
 template <typename Record>
-double take(ByteReader& in, const Field<Record, double>&) { return in.f64(); }
+double take(ByteReader& in, const Field<Record, double>&) {
+  return in.f64();
+}
 template <typename Record>
-int take(ByteReader& in, const Field<Record, int>&) { return in.i32(); }
+int take(ByteReader& in, const Field<Record, int>&) {
+  return in.i32();
+}
 template <typename Record>
-bool take(ByteReader& in, const Field<Record, bool>&) { return in.boolean(); }
+bool take(ByteReader& in, const Field<Record, bool>&) {
+  return in.boolean();
+}
 template <typename Record>
-Vec3 take(ByteReader& in, const Field<Record, Vec3>&) { return in.vec3(); }
+Vec3 take(ByteReader& in, const Field<Record, Vec3>&) {
+  return in.vec3();
+}
 template <typename Record, NamedEnum Enum>
 Enum take(ByteReader& in, const Field<Record, Enum>& field) {
   return readEnum<Enum>(in, static_cast<int>(kEnumCount<Enum>) - 1, field.key);
 }
 template <typename Record>
-std::optional<SplittingAxes> take(ByteReader& in, const Field<Record, std::optional<SplittingAxes>>& field) {
+std::optional<SplittingAxes> take(ByteReader& in,
+                                  const Field<Record, std::optional<SplittingAxes>>& field) {
   const bool hasAxes = in.boolean();
   SplittingAxes axes{};
   for (int& axis : axes) axis = in.i32();
   if (hasAxes) return axes;
   // What the writer puts in the unused slots: any other bytes there are not a saved world.
-  if (axes != SplittingAxes{0, 1, 2}) in.fail(std::string(field.key) + ": with none set, the stored axes must be 0, 1, 2");
+  if (axes != SplittingAxes{0, 1, 2})
+    in.fail(std::string(field.key) + ": with none set, the stored axes must be 0, 1, 2");
   return std::nullopt;
 }
 
@@ -281,7 +295,8 @@ CollisionState readCollision(ByteReader& in) {
 }
 
 void requireZero(const Vec3& v, const char* field, const char* reason) {
-  if (!v.isZero(0.0)) tumble::detail::throwField(field, v.transpose(), std::string(reason) + ": must be 0");
+  if (!v.isZero(0.0))
+    tumble::detail::throwField(field, v.transpose(), std::string(reason) + ": must be 0");
 }
 
 bool sameBits(const Vec3& x, const Vec3& y) {
@@ -297,8 +312,10 @@ bool sameBits(const Vec3& x, const Vec3& y) {
 // properties given as such. The first is given back as that mass, so that fromDef derives the
 // same bits again; anything else as mass properties, which fromDef checks.
 void setMass(BodyDef& def, double mass, const Vec3& inertia) {
-  for (const MassDistribution distribution : {MassDistribution::Solid, MassDistribution::ThinShell}) {
-    if (distribution == MassDistribution::ThinShell && !std::holds_alternative<collision::Sphere>(def.shape)) {
+  for (const MassDistribution distribution :
+       {MassDistribution::Solid, MassDistribution::ThinShell}) {
+    if (distribution == MassDistribution::ThinShell &&
+        !std::holds_alternative<collision::Sphere>(def.shape)) {
       continue;
     }
     try {
@@ -330,11 +347,15 @@ bool samePose(const Pose& x, const Pose& y) {
 
 const ColliderRecord* findCollider(const CollisionState& state, collision::ColliderId id) {
   const auto it = std::lower_bound(state.colliders.begin(), state.colliders.end(), id,
-                                   [](const ColliderRecord& c, collision::ColliderId key) { return c.id < key; });
+                                   [](const ColliderRecord& c, collision::ColliderId key) {
+                                     return c.id < key;
+                                   });
   return it != state.colliders.end() && it->id == id ? &*it : nullptr;
 }
 
-std::string indexed(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+std::string indexed(const char* list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "]";
+}
 
 // Manifolds, candidates and events name bodies by owner handle, and the world indexes its slots
 // with them (destroyBody wakes a manifold's other body before the next step ends the manifold).
@@ -356,22 +377,24 @@ public:
     const auto generation = static_cast<std::uint32_t>(owner & 0xFFFFFFFFu);
     if (index >= slots_.size() || generation == 0 || generation > slots_[index].generation) {
       tumble::detail::throwField(field, describe(owner),
-                                 "names no body this world issued (" + std::to_string(slots_.size()) + " slots)");
+                                 "names no body this world issued (" +
+                                     std::to_string(slots_.size()) + " slots)");
     }
     const ColliderRecord* collider = findCollider(state_, id);
     const bool live = slots_[index].alive && slots_[index].generation == generation;
     if (collider != nullptr ? collider->owner != owner : live) {
-      tumble::detail::throwField(field, describe(owner),
-                                 collider != nullptr
-                                     ? "differs from the owner of collider " + std::to_string(id)
-                                     : "a live body, but collider " + std::to_string(id) + " is gone");
+      tumble::detail::throwField(
+          field, describe(owner),
+          collider != nullptr ? "differs from the owner of collider " + std::to_string(id)
+                              : "a live body, but collider " + std::to_string(id) + " is gone");
     }
   }
 
   template <typename Pair>
   void checkPair(const Pair& p, const std::string& field) const {
     if (p.ownerA == p.ownerB) {
-      tumble::detail::throwField(field + ".owner_b", describe(p.ownerB), "a body never touches itself");
+      tumble::detail::throwField(field + ".owner_b", describe(p.ownerB),
+                                 "a body never touches itself");
     }
     check(p.a, p.ownerA, field + ".owner_a");
     check(p.b, p.ownerB, field + ".owner_b");
@@ -379,7 +402,8 @@ public:
 
 private:
   static std::string describe(std::uint64_t owner) {
-    return "{index " + std::to_string(owner >> 32) + ", generation " + std::to_string(owner & 0xFFFFFFFFu) + "}";
+    return "{index " + std::to_string(owner >> 32) + ", generation " +
+           std::to_string(owner & 0xFFFFFFFFu) + "}";
   }
   const CollisionState& state_;
   const std::vector<SlotState>& slots_;
@@ -392,7 +416,9 @@ PairKey keyOf(const Pair& p) {
   return {p.a, p.b};
 }
 
-bool sameOwners(const Manifold& m, const ContactPair& p) { return m.ownerA == p.ownerA && m.ownerB == p.ownerB; }
+bool sameOwners(const Manifold& m, const ContactPair& p) {
+  return m.ownerA == p.ownerA && m.ownerB == p.ownerB;
+}
 
 // Every update() rebuilds the manifolds from its candidate pairs and reports each manifold as
 // begun or persisting and each vanished one as ended; nothing else changes those lists.
@@ -412,8 +438,9 @@ void checkContactReferences(const CollisionState& state, const std::vector<SlotS
   }
 
   auto find = [](const std::vector<ContactPair>& pairs, const Manifold& m) -> const ContactPair* {
-    const auto it = std::lower_bound(pairs.begin(), pairs.end(), keyOf(m),
-                                     [](const ContactPair& p, const PairKey& key) { return keyOf(p) < key; });
+    const auto it =
+        std::lower_bound(pairs.begin(), pairs.end(), keyOf(m),
+                         [](const ContactPair& p, const PairKey& key) { return keyOf(p) < key; });
     return it != pairs.end() && keyOf(*it) == keyOf(m) ? &*it : nullptr;
   };
   for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
@@ -421,13 +448,15 @@ void checkContactReferences(const CollisionState& state, const std::vector<SlotS
     const std::string field = indexed("contacts.manifolds", i);
     const ContactPair* candidate = find(contacts.candidates, m);
     if (candidate == nullptr || !sameOwners(m, *candidate)) {
-      throw Error(field + ": no candidate pair (" + std::to_string(m.a) + ", " + std::to_string(m.b) +
-                  ") with its owners");
+      throw Error(field + ": no candidate pair (" + std::to_string(m.a) + ", " +
+                  std::to_string(m.b) + ") with its owners");
     }
     const ContactPair* begun = find(contacts.beginEvents, m);
     const ContactPair* persisting = find(contacts.persistEvents, m);
-    if ((begun == nullptr) == (persisting == nullptr) || !sameOwners(m, begun ? *begun : *persisting)) {
-      throw Error(field + ": must be in exactly one of begin_events and persist_events, with its owners");
+    if ((begun == nullptr) == (persisting == nullptr) ||
+        !sameOwners(m, begun ? *begun : *persisting)) {
+      throw Error(field +
+                  ": must be in exactly one of begin_events and persist_events, with its owners");
     }
     if (find(contacts.endEvents, m) != nullptr) {
       throw Error(field + ": its pair is also in end_events");
@@ -475,13 +504,16 @@ Body SnapshotCodec::readBody(ByteReader& in) {
     } else {
       // +0 exactly: the body keeps no mass of its own, so a -0 here would not save back as read.
       if (std::bit_cast<std::uint64_t>(mass) != 0 || !sameBits(inertia, Vec3::Zero())) {
-        tumble::detail::throwField("mass", mass, "a static or kinematic body has no mass or inertia: must be 0");
+        tumble::detail::throwField("mass", mass,
+                                   "a static or kinematic body has no mass or inertia: must be 0");
       }
-      // Forces, resting time and sleep only ever reach dynamic bodies, and nothing moves a static one.
+      // Forces, resting time and sleep only ever reach dynamic bodies, and nothing moves a static
+      // one.
       requireZero(force, "force", "a static or kinematic body accumulates no force");
       requireZero(torque, "torque", "a static or kinematic body accumulates no torque");
       if (restingTime != 0.0) {
-        tumble::detail::throwField("resting_time", restingTime, "only a dynamic body rests: must be 0");
+        tumble::detail::throwField("resting_time", restingTime,
+                                   "only a dynamic body rests: must be 0");
       }
       if (asleep) throw Error("asleep = 1: only a dynamic body sleeps");
       if (def.type == BodyType::Static) {
@@ -580,7 +612,8 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
       continue;
     }
     slot.body = readBody(in);
-    if (slot.body.asleep_ && !settings.sleeping) in.fail("asleep = 1: sleeping is off in the settings");
+    if (slot.body.asleep_ && !settings.sleeping)
+      in.fail("asleep = 1: sleeping is off in the settings");
     ++live;
   }
   in.section("free slots");
@@ -609,7 +642,8 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   // Each live body and its collider must agree, and every collider must belong to one live body.
   in.section("collision");
   if (collision.colliders.size() != live) {
-    in.fail(std::to_string(collision.colliders.size()) + " colliders for " + std::to_string(live) + " bodies");
+    in.fail(std::to_string(collision.colliders.size()) + " colliders for " + std::to_string(live) +
+            " bodies");
   }
   for (std::uint32_t i = 0; i < slots.size(); ++i) {
     if (!slots[i].alive) continue;
@@ -617,17 +651,18 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
     in.section("body " + std::to_string(i));
     const ColliderRecord* c = findCollider(collision, b.collider_);
     if (c == nullptr) in.fail("collider = " + std::to_string(b.collider_) + ": no such collider");
-    const bool matches = c->owner == ownerOf(i, slots[i].generation) && sameShape(c->shape, b.shape_) &&
-                         samePose(c->localPose, b.colliderPose_) &&
-                         c->isStatic == (b.type_ == BodyType::Static) && c->group == b.collisionGroup_ &&
-                         c->mask == b.collisionMask_;
+    const bool matches = c->owner == ownerOf(i, slots[i].generation) &&
+                         sameShape(c->shape, b.shape_) && samePose(c->localPose, b.colliderPose_) &&
+                         c->isStatic == (b.type_ == BodyType::Static) &&
+                         c->group == b.collisionGroup_ && c->mask == b.collisionMask_;
     if (!matches) {
       in.fail("collider = " + std::to_string(b.collider_) +
               ": its owner, shape, local pose, type or groups differ from the body's");
     }
     // The world moves a collider whenever it moves its body, the same way each time.
     checked(in, [&] {
-      if (!samePose(c->worldPose, collision::detail::checkedPose(b.pose(), "pose") * c->localPose)) {
+      if (!samePose(c->worldPose,
+                    collision::detail::checkedPose(b.pose(), "pose") * c->localPose)) {
         throw Error("collider = " + std::to_string(b.collider_) +
                     ": its world pose is not where the body's pose puts it");
       }
@@ -639,7 +674,8 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
     // The world only ever moves the margin within its bounds, and leaves the rest as built.
     const collision::CollisionSettings& contact = collision.contacts.settings;
     collision::detail::requireInRange(contact.speculativeMargin, World::kBaseSpeculativeMargin,
-                                      World::kMaxSpeculativeMargin, "contacts.settings.speculative_margin");
+                                      World::kMaxSpeculativeMargin,
+                                      "contacts.settings.speculative_margin");
     const collision::CollisionSettings built;
     if (contact.matchDistance != built.matchDistance) {
       tumble::detail::throwField("contacts.settings.match_distance", contact.matchDistance,

@@ -21,7 +21,9 @@ using collision::detail::requireFinite;
 using collision::detail::requirePosition;
 using collision::detail::requireUnitQuaternion;
 
-void validate(const WorldSettings& settings) { detail::checkFields(kWorldSettingsFields, settings); }
+void validate(const WorldSettings& settings) {
+  detail::checkFields(kWorldSettingsFields, settings);
+}
 
 World::World(const WorldSettings& settings)
     : settings_(settings), solver_(std::make_unique<detail::ImpulseSolver>()) {
@@ -106,7 +108,8 @@ const Body& World::body(BodyId id) const {
   if (!isValid(id)) {
     std::ostringstream value;
     value << "{index " << id.index << ", generation " << id.generation << "}";
-    detail::throwField("body id", value.str(), "no such body in this world (never created, or destroyed)");
+    detail::throwField("body id", value.str(),
+                       "no such body in this world (never created, or destroyed)");
   }
   return slots_[id.index].body;
 }
@@ -189,7 +192,8 @@ void World::applyImpulseAtPosition(BodyId id, const Vec3& impulse, const Vec3& w
   if (!b.isDynamic()) return;
   Vec3 linear = b.linearVelocity_, angular = b.angularVelocity_;
   accumulate(linear, b.inverseMass_ * impulse, "impulse");
-  accumulate(angular, b.inverseInertiaWorld_ * (worldPoint - b.position_).cross(impulse), "impulse");
+  accumulate(angular, b.inverseInertiaWorld_ * (worldPoint - b.position_).cross(impulse),
+             "impulse");
   b.linearVelocity_ = linear;
   b.angularVelocity_ = angular;
   if (!impulse.isZero(0.0)) wakeBody(b);
@@ -251,11 +255,13 @@ std::vector<World::ContactEvent> World::contactEvents(ContactEventKind kind) con
   for (const collision::ContactPair& pair : pairs) {
     ContactEvent event{bodyOf(pair.ownerA), bodyOf(pair.ownerB)};
     // Manifolds are sorted by collider pair, so the live one for this pair is found by bisection.
-    const auto it = std::lower_bound(
-        manifolds.begin(), manifolds.end(), pair, [](const collision::Manifold& m, const collision::ContactPair& p) {
-          return std::pair(m.a, m.b) < std::pair(p.a, p.b);
-        });
-    if (kind != ContactEventKind::End && it != manifolds.end() && it->a == pair.a && it->b == pair.b) {
+    const auto it =
+        std::lower_bound(manifolds.begin(), manifolds.end(), pair,
+                         [](const collision::Manifold& m, const collision::ContactPair& p) {
+                           return std::pair(m.a, m.b) < std::pair(p.a, p.b);
+                         });
+    if (kind != ContactEventKind::End && it != manifolds.end() && it->a == pair.a &&
+        it->b == pair.b) {
       event.normal = it->normal;
       for (const collision::ContactPoint& point : it->contacts()) {
         event.point += point.position / double(it->pointCount);
@@ -269,7 +275,8 @@ std::vector<World::ContactEvent> World::contactEvents(ContactEventKind kind) con
 
 std::optional<World::RayHit> World::rayCast(const Vec3& origin, const Vec3& direction,
                                             double maxDistance, std::uint32_t mask) const {
-  const std::optional<collision::RayHit> hit = collision_.rayCast(origin, direction, maxDistance, mask);
+  const std::optional<collision::RayHit> hit =
+      collision_.rayCast(origin, direction, maxDistance, mask);
   if (!hit) return std::nullopt;
   return RayHit{bodyOf(hit->owner), hit->point, hit->normal, hit->distance, hit->startedInside};
 }

@@ -79,8 +79,8 @@ void World::sendRestingIslandsToSleep(double dt) {
   for (std::uint32_t i = 0; i < slots_.size(); ++i) {
     Body& b = slots_[i].body;
     if (!slots_[i].alive || !b.isDynamic() || b.asleep_) continue;
-    const bool resting = b.linearVelocity_.squaredNorm() < linear2 &&
-                         b.angularVelocity_.squaredNorm() < angular2;
+    const bool resting =
+        b.linearVelocity_.squaredNorm() < linear2 && b.angularVelocity_.squaredNorm() < angular2;
     b.restingTime_ = resting ? b.restingTime_ + dt : 0.0;
     double& rest = islandRest[findRoot(islandParent_, i)];
     rest = std::min(rest, b.restingTime_);

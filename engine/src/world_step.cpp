@@ -216,7 +216,6 @@ void World::reachSpeculativeMargin(double dt) {
   warnings_.fastBodies = std::max(warnings_.fastBodies, fastBodies);
 }
 
-
 void World::saveMotion() {
   savedMotion_.resize(slots_.size());
   for (std::size_t i = 0; i < slots_.size(); ++i) {
@@ -255,7 +254,8 @@ void World::checkFinite() const {
       // A body that crossed the edge from near it (one falling forever) merely left the world;
       // one that crossed the whole world in a step was thrown by something too large.
       const double moved = (b.position_ - savedMotion_[i].position).cwiseAbs().maxCoeff();
-      if (moved < kMaxCoordinate) cause = "it left the world: destroy it, or give it something to land on";
+      if (moved < kMaxCoordinate)
+        cause = "it left the world: destroy it, or give it something to land on";
     } else if (!b.orientation_.coeffs().allFinite()) what = "a non-finite orientation";
     if (what) {
       std::ostringstream message;

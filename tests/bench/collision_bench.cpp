@@ -22,7 +22,9 @@ namespace {
 using namespace tumble;
 using namespace tumble::collision;
 
-Quat turn(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+Quat turn(double angle, const Vec3& axis) {
+  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
+}
 
 struct PairCase {
   const char* name;
@@ -47,7 +49,10 @@ std::vector<PairCase> pairCases() {
       {"sphere_sphere", sphere, {}, sphere, {Vec3(0, 0.99, 0), Quat::Identity()}},
       {"sphere_box", box, {}, sphere, {Vec3(0.1, 0.99, 0), Quat::Identity()}},
       {"box_box_face", box, {}, box, {Vec3(0.2, 0.99, 0.1), Quat::Identity()}},
-      {"box_box_edge", box, {}, box,
+      {"box_box_edge",
+       box,
+       {},
+       box,
        {Vec3(0, 0.49 + 0.5 * std::sqrt(2.0), 0), turn(std::numbers::pi / 4, Vec3::UnitZ())}},
       {"sphere_cone", cone, {}, sphere, {Vec3(0, 0.99, 0), Quat::Identity()}},
       {"box_cone_base", ground, groundPose, cone, {Vec3(0, 0.49, 0), Quat::Identity()}},
@@ -61,8 +66,7 @@ void registerPairBenchmarks() {
     const detail::FclShapePtr fa = detail::makeFclShape(c.a);
     const detail::FclShapePtr fb = detail::makeFclShape(c.b);
     benchmark::RegisterBenchmark(
-        (std::string("narrowphase_fcl/") + c.name).c_str(),
-        [c, fa, fb](benchmark::State& state) {
+        (std::string("narrowphase_fcl/") + c.name).c_str(), [c, fa, fb](benchmark::State& state) {
           for (auto _ : state) {
             benchmark::DoNotOptimize(detail::fclContact(*fa, c.pa, *fb, c.pb, 0.02));
           }
@@ -78,12 +82,12 @@ void registerPairBenchmarks() {
           }
           state.counters["points"] = static_cast<double>(points);
         });
-    benchmark::RegisterBenchmark(
-        (std::string("collide_public/") + c.name).c_str(), [c](benchmark::State& state) {
-          for (auto _ : state) {
-            benchmark::DoNotOptimize(collide(c.a, c.pa, c.b, c.pb, 0.02));
-          }
-        });
+    benchmark::RegisterBenchmark((std::string("collide_public/") + c.name).c_str(),
+                                 [c](benchmark::State& state) {
+                                   for (auto _ : state) {
+                                     benchmark::DoNotOptimize(collide(c.a, c.pa, c.b, c.pb, 0.02));
+                                   }
+                                 });
   }
 }
 
@@ -127,7 +131,9 @@ Scatter scatter(int count, unsigned seed) {
 }
 
 // Distinct owners, no statics: every overlapping pair is reported.
-detail::ProxyFilter ownFilter(int i) { return {static_cast<std::uint64_t>(i + 1), false, 1u, kAllGroups}; }
+detail::ProxyFilter ownFilter(int i) {
+  return {static_cast<std::uint64_t>(i + 1), false, 1u, kAllGroups};
+}
 
 void broadphaseUpdate(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));

@@ -107,7 +107,9 @@ public:
     return b;
   }
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(m_rng); }
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(m_rng); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(m_rng);
+  }
 
 private:
   std::mt19937 m_rng;
@@ -153,7 +155,8 @@ TEST(CollisionBroadphase, MatchesBruteForceOn500RandomScenes) {
     };
     // Removes a random body and adds a new one (into the freed slot).
     const auto replaceOne = [&] {
-      const std::size_t victim = static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())));
+      const std::size_t victim =
+          static_cast<std::size_t>(scene.pick(static_cast<int>(bodies.size())));
       world.remove(bodies[victim].first);
       bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(victim));
       Body b = scene.randomBody();
@@ -195,8 +198,8 @@ TEST(CollisionBroadphase, AabbsMatchTheShapes) {
   // Every sampled surface point of a rotated cone and box lies inside its AABB, and the box is
   // tight: each face of the AABB is touched by the shape to 1e-9.
   const Pose pose{Vec3(1, 2, 3), rotation(0.8, Vec3(1, 2, -1))};
-  for (const Shape& shape : {Shape{Cone{0.4, 1.2}}, Shape{Box{Vec3(0.2, 0.5, 0.9)}},
-                             Shape{Sphere{0.3}}}) {
+  for (const Shape& shape :
+       {Shape{Cone{0.4, 1.2}}, Shape{Box{Vec3(0.2, 0.5, 0.9)}}, Shape{Sphere{0.3}}}) {
     const Aabb box = computeAabb(shape, pose);
     auto [lo, hi] = bruteAabb(shape, pose);
     EXPECT_LT((box.min - lo).norm(), 1e-12);
@@ -208,7 +211,8 @@ TEST(CollisionBroadphase, AabbsMatchTheShapes) {
   double lowest = 1e300;
   for (int k = 0; k < 100000; ++k) {
     const double a = 2 * std::numbers::pi * k / 100000;
-    lowest = std::min(lowest, pose.transformPoint(Vec3(0.4 * std::cos(a), -0.6, 0.4 * std::sin(a))).x());
+    lowest =
+        std::min(lowest, pose.transformPoint(Vec3(0.4 * std::cos(a), -0.6, 0.4 * std::sin(a))).x());
   }
   EXPECT_NEAR(box.min.x(), std::min(lowest, pose.transformPoint(Vec3(0, 0.6, 0)).x()), 1e-8);
 }

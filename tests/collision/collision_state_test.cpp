@@ -78,7 +78,8 @@ std::vector<std::uint64_t> words(const CollisionWorld& world) {
       real(p.tangentImpulse[1]);
     }
   }
-  for (const auto* list : {&world.candidatePairs(), &world.beginEvents(), &world.persistEvents(), &world.endEvents()}) {
+  for (const auto* list : {&world.candidatePairs(), &world.beginEvents(), &world.persistEvents(),
+                           &world.endEvents()}) {
     out.push_back(list->size());
     for (const ContactPair& p : *list) out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
   }
@@ -206,7 +207,8 @@ TEST(CollisionState, BadStatesAreRefusedByFieldAndChangeNothing) {
   ContactState contacts = good.contacts;
   contacts.manifolds[0].points[0].depth = std::nan("");
   const std::string message = errorOf([&] { target.restoreContactState(contacts); });
-  EXPECT_NE(message.find("contacts.manifolds[0].points[0].depth = nan"), std::string::npos) << message;
+  EXPECT_NE(message.find("contacts.manifolds[0].points[0].depth = nan"), std::string::npos)
+      << message;
   EXPECT_EQ(words(target), before);
 }
 

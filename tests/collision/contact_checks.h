@@ -127,7 +127,8 @@ inline double footprintArea(const Manifold& m) {
     const Eigen::Vector2d q(d.dot(m.tangent1), d.dot(m.tangent2));
     flat.emplace_back(std::atan2(q.y(), q.x()), q);
   }
-  std::sort(flat.begin(), flat.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(flat.begin(), flat.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
   double twice = 0.0;
   for (std::size_t i = 0; i < flat.size(); ++i) {
     const Eigen::Vector2d& u = flat[i].second;

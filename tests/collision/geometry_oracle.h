@@ -23,8 +23,7 @@ inline Pose at(const Vec3& position, const Quat& orientation = Quat::Identity())
 inline double degrees(double d) { return d * std::numbers::pi / 180.0; }
 
 /// Distance from (px, py) to the segment (ax, ay)-(bx, by) in a plane.
-inline double segmentDistance2d(double px, double py, double ax, double ay, double bx,
-                                double by) {
+inline double segmentDistance2d(double px, double py, double ax, double ay, double bx, double by) {
   const double dx = bx - ax;
   const double dy = by - ay;
   const double t = std::clamp(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
@@ -63,7 +62,8 @@ inline double lowestY(const Shape& shape, const Pose& pose) {
   double lowest = 1e300;
   if (const auto* b = std::get_if<Box>(&shape)) {
     for (int i = 0; i < 8; ++i) {
-      const Vec3 corner((i & 1 ? 1 : -1) * b->halfExtents.x(), (i & 2 ? 1 : -1) * b->halfExtents.y(),
+      const Vec3 corner((i & 1 ? 1 : -1) * b->halfExtents.x(),
+                        (i & 2 ? 1 : -1) * b->halfExtents.y(),
                         (i & 4 ? 1 : -1) * b->halfExtents.z());
       lowest = std::min(lowest, pose.transformPoint(corner).y());
     }

@@ -86,9 +86,8 @@ TEST(CollisionSphereSphere, RestingAlongY) {
 
 TEST(CollisionSphereSphere, ObliqueDirection) {
   const Vec3 dir = Vec3(1, 2, 3).normalized();
-  const Manifold m =
-      checkPair(kSphere, at(Vec3(1, 1, 1)), kSphere, at(Vec3(1, 1, 1) + 0.95 * dir),
-                normalDepth(dir, 0.05));
+  const Manifold m = checkPair(kSphere, at(Vec3(1, 1, 1)), kSphere, at(Vec3(1, 1, 1) + 0.95 * dir),
+                               normalDepth(dir, 0.05));
   // The point lies on the line of centres, midway into the lens.
   EXPECT_LT((m.points[0].position - (Vec3(1, 1, 1) + 0.475 * dir)).norm(), 1e-9);
 }
@@ -126,8 +125,8 @@ TEST(CollisionSphereBox, RestingOnFace) {
 TEST(CollisionSphereBox, OnAnEdge) {
   const Vec3 dir = Vec3(1, 1, 0).normalized();
   const Vec3 edge(0.5, 0.5, 0.1);
-  const Manifold m = checkPair(kBox, at(Vec3::Zero()), kSphere, at(edge + 0.49 * dir),
-                               normalDepth(dir, 0.01));
+  const Manifold m =
+      checkPair(kBox, at(Vec3::Zero()), kSphere, at(edge + 0.49 * dir), normalDepth(dir, 0.01));
   // The sphere reaches 0.01 past the edge; the point is midway.
   EXPECT_LT((m.points[0].position - (edge - 0.005 * dir)).norm(), 1e-6);
 }
@@ -146,8 +145,7 @@ TEST(CollisionSphereBox, RotatedBox) {
 
 TEST(CollisionSphereBox, CentreInsideBox) {
   // Nearest face +y is 0.2 away, so the sphere must move 0.2 + 0.5 to clear it.
-  checkPair(kBox, at(Vec3::Zero()), kSphere, at(Vec3(0, 0.3, 0)),
-            normalDepth(Vec3::UnitY(), 0.7));
+  checkPair(kBox, at(Vec3::Zero()), kSphere, at(Vec3(0, 0.3, 0)), normalDepth(Vec3::UnitY(), 0.7));
 }
 
 TEST(CollisionSphereBox, JustTouchingWithMargin) {
@@ -171,8 +169,7 @@ TEST(CollisionSphereCone, OnTheApex) {
 TEST(CollisionSphereCone, OnTheSlant) {
   // The slant's outward normal is (h, r)/L; the sphere touches the slant's midpoint.
   const Vec3 s = Vec3(1.0, 0.5, 0.0) / kSlant;
-  checkPair(kCone, at(Vec3::Zero()), kSphere, at(Vec3(0.25, 0, 0) + 0.49 * s),
-            cone(s, 0.01, 1, 1));
+  checkPair(kCone, at(Vec3::Zero()), kSphere, at(Vec3(0.25, 0, 0) + 0.49 * s), cone(s, 0.01, 1, 1));
 }
 
 TEST(CollisionSphereCone, UnderTheBase) {
@@ -195,13 +192,14 @@ TEST(CollisionSphereCone, RotatedCone) {
 }
 
 TEST(CollisionSphereCone, DeepOverlap) {
-  const Manifold m = checkPair(kCone, at(Vec3::Zero()), Sphere{0.2}, at(Vec3(0, -0.3, 0)), Expect{});
+  const Manifold m =
+      checkPair(kCone, at(Vec3::Zero()), Sphere{0.2}, at(Vec3(0, -0.3, 0)), Expect{});
   EXPECT_GT(m.maxDepth(), 0.1);
 }
 
 TEST(CollisionSphereCone, JustTouchingWithMargin) {
-  checkPair(kCone, at(Vec3::Zero()), kSphere, at(Vec3(0, 1.0, 0)),
-            cone(Vec3::UnitY(), 0.0, 1, 1), 0.01);
+  checkPair(kCone, at(Vec3::Zero()), kSphere, at(Vec3(0, 1.0, 0)), cone(Vec3::UnitY(), 0.0, 1, 1),
+            0.01);
 }
 
 // ---------------------------------------------------------------- box-box
@@ -321,8 +319,8 @@ TEST(CollisionBoxCone, ConeOnItsBaseOverhangingAnEdge) {
 
 TEST(CollisionBoxCone, ConeOnItsSideGivesALine) {
   const Pose pose = at(Vec3(0, 0.5, 0)) * restingOnGround(kCone, coneOnSide(), 0.01);
-  const Manifold m =
-      checkPair(Box{Vec3(1, 0.5, 1)}, at(Vec3::Zero()), kCone, pose, cone(Vec3::UnitY(), 0.01, 2, 2));
+  const Manifold m = checkPair(Box{Vec3(1, 0.5, 1)}, at(Vec3::Zero()), kCone, pose,
+                               cone(Vec3::UnitY(), 0.01, 2, 2));
   EXPECT_NEAR((m.points[0].position - m.points[1].position).norm(), kSlant, 1e-3);
 }
 
@@ -335,8 +333,8 @@ TEST(CollisionBoxCone, ApexDown) {
 }
 
 TEST(CollisionBoxCone, TiltedOnItsRim) {
-  const Pose pose = at(Vec3(0, 0.5, 0)) *
-                    restingOnGround(kCone, rotation(degrees(20.0), Vec3::UnitZ()), 0.01);
+  const Pose pose =
+      at(Vec3(0, 0.5, 0)) * restingOnGround(kCone, rotation(degrees(20.0), Vec3::UnitZ()), 0.01);
   checkPair(Box{Vec3(1, 0.5, 1)}, at(Vec3::Zero()), kCone, pose, cone(Vec3::UnitY(), 0.01, 1, 1));
 }
 
@@ -351,8 +349,7 @@ TEST(CollisionBoxCone, BoxVertexIntoTheSlant) {
 }
 
 TEST(CollisionBoxCone, DeepAndJustTouching) {
-  const Manifold deep =
-      checkPair(kBox, at(Vec3::Zero()), kCone, at(Vec3(0, 0.8, 0)), Expect{});
+  const Manifold deep = checkPair(kBox, at(Vec3::Zero()), kCone, at(Vec3(0, 0.8, 0)), Expect{});
   EXPECT_GT(deep.normal.y(), 0.99);
   checkPair(kBox, at(Vec3::Zero()), kCone, at(Vec3(0, 1.0, 0)), cone(Vec3::UnitY(), 0.0, 3), 0.01);
   checkPair(kBox, at(Vec3::Zero()), kCone, at(Vec3(0, 1.005, 0)), cone(Vec3::UnitY(), -0.005, 3),

@@ -11,7 +11,9 @@
 namespace tumble::collision {
 namespace {
 
-double angleBetween(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); }
+double angleBetween(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
 
 TEST(NearTouching, CubesSideBySideMicrometresApartGetTheFaceNormal) {
   // Two unit cubes of a pyramid row, 17 um apart and turned by 1e-5 rad: GJK's nearest points

@@ -19,8 +19,8 @@ namespace tumble::collision::test {
 namespace {
 
 constexpr double kMargin = 0.02;
-constexpr double kDepthTolerance = 1e-4;  // m
-constexpr double kNormalTolerance = 0.01; // rad
+constexpr double kDepthTolerance = 1e-4;   // m
+constexpr double kNormalTolerance = 0.01;  // rad
 // The motions below are given for a 1 mm tolerance and scaled to the cache's own, so that each
 // step moves the same share of it.
 constexpr double kScale = kPairCacheDistance / 1e-3;
@@ -76,7 +76,7 @@ struct Counts {
 /// Moves B along `path` (step -> pose) on A for `steps` updates, checking every manifold against
 /// a fresh narrowphase. Both colliders' shape frames are their body frames.
 Counts follow(const ColliderDef& a, const Shape& shapeB, const std::function<Pose(int)>& path,
-           int steps) {
+              int steps) {
   CollisionWorld world;
   const ColliderId idA = world.add(a);
   const ColliderId idB = world.add(moving(shapeB, path(0)));
@@ -173,8 +173,9 @@ protected:
   }
   // The world's manifold is exactly what the narrowphase gives there.
   void expectFresh(const Pose& pose) {
-    const std::optional<Manifold> fresh = collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)),
-                                                  cube, pose, world.settings().speculativeMargin);
+    const std::optional<Manifold> fresh =
+        collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)), cube, pose,
+                world.settings().speculativeMargin);
     const Manifold* m = world.findManifold(a, b);
     ASSERT_TRUE(fresh && m);
     ASSERT_EQ(m->pointCount, fresh->pointCount);
@@ -246,8 +247,8 @@ TEST_F(CollisionPairCacheTolerance, APointLeavingTheMarginIsDroppedAndLeavingItW
   for (const ContactPoint& p : m.contacts()) {
     EXPECT_NEAR(p.depth, 0.001 - lift, 1e-9);
   }
-  const std::optional<Manifold> fresh = collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)),
-                                                cube, lifted, kMargin);
+  const std::optional<Manifold> fresh =
+      collide(Box{Vec3(2.0, 0.5, 2.0)}, at(Vec3(0.0, -0.5, 0.0)), cube, lifted, kMargin);
   ASSERT_TRUE(fresh);
   EXPECT_EQ(fresh->pointCount, 2u);
   // Lifted clear of the margin: no point is left, and the narrowphase finds the pair apart.
@@ -306,8 +307,9 @@ TEST(CollisionPairCache, ASeparatedCandidateSkipsTheNarrowphaseOnlyWhenClearlyAp
   const Quat turn = rotation(degrees(45.0), Vec3::UnitY());
   world.add(staticBox(Vec3::Constant(0.5), at(Vec3::Zero(), turn)));
   const double apart = 1.0 + 0.03;  // centre distance along the diagonal face normal
-  const ColliderId b = world.add(moving(Box{Vec3::Constant(0.5)},
-                                        at(turn * Vec3(apart, 0.0, 0.0) + Vec3(0.0, 0.2, 0.0), turn)));
+  const ColliderId b =
+      world.add(moving(Box{Vec3::Constant(0.5)},
+                       at(turn * Vec3(apart, 0.0, 0.0) + Vec3(0.0, 0.2, 0.0), turn)));
   world.update();
   ASSERT_EQ(world.candidatePairs().size(), 1u);
   EXPECT_EQ(world.pairCacheStats().separated, 1u);

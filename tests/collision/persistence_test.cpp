@@ -50,8 +50,8 @@ TEST(CollisionPersistence, RestingBoxKeepsItsPointIdsFor100Updates) {
   for (int step = 1; step <= 100; ++step) {
     // A resting body wobbles by round-off in a real solver: nudges of 1e-9 m and 1e-7 rad.
     const double s = (step % 2 == 0 ? 1.0 : -1.0);
-    world.setBodyPose(box, at(Vec3(s * 1e-9, 0.495 + s * 1e-9, 0),
-                              rotation(1e-7 * s, Vec3(1, 0, 2))));
+    world.setBodyPose(box,
+                      at(Vec3(s * 1e-9, 0.495 + s * 1e-9, 0), rotation(1e-7 * s, Vec3(1, 0, 2))));
     // The solver writes impulses back; matched points must hand them on.
     for (ContactPoint& p : world.manifolds()[0].contacts()) {
       p.normalImpulse = 10.0 + p.id;
@@ -278,7 +278,7 @@ TEST(CollisionDeterminism, SameInputsGiveBitIdenticalManifolds) {
       world.add(body(Sphere{1.0}, at(Vec3(50, 50, 50)), 999));
     }
     for (int i = 0; i < 30; ++i) {
-      const Shape shape = i % 3 == 0 ? Shape{Sphere{0.3}}
+      const Shape shape = i % 3 == 0   ? Shape{Sphere{0.3}}
                           : i % 3 == 1 ? Shape{Box{Vec3(0.3, 0.25, 0.2)}}
                                        : Shape{Cone{0.3, 0.6}};
       ids.push_back(world.add(body(shape, at(Vec3(0.5 * (i % 6), 0.2, 0.5 * (i / 6))), i + 1)));

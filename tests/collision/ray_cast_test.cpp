@@ -30,7 +30,8 @@ void expectHit(const std::optional<ShapeRayHit>& hit, double distance, const Vec
 TEST(CollisionRaySphere, HitMissGrazingInside) {
   const Shape s = Sphere{0.5};
   const Pose p = at(Vec3(1, 2, 3));
-  expectHit(rayCast(s, p, Vec3(1, 2, -2), Vec3(0, 0, 7), 100), 4.5, Vec3(1, 2, 2.5), -Vec3::UnitZ());
+  expectHit(rayCast(s, p, Vec3(1, 2, -2), Vec3(0, 0, 7), 100), 4.5, Vec3(1, 2, 2.5),
+            -Vec3::UnitZ());
   // Off-centre by 0.3: the chord's half-length is 0.4.
   expectHit(rayCast(s, p, Vec3(1.3, 12, 3), -Vec3::UnitY(), 100), 9.6, Vec3(1.3, 2.4, 3),
             Vec3(0.6, 0.8, 0));

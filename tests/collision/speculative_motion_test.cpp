@@ -13,9 +13,9 @@
 namespace tumble::collision::test {
 namespace {
 
-constexpr double kBase = 0.02;    // m
-constexpr double kRadius = 0.5;   // m
-constexpr double kGap = 0.3;      // m between the two spheres' surfaces
+constexpr double kBase = 0.02;   // m
+constexpr double kRadius = 0.5;  // m
+constexpr double kGap = 0.3;     // m between the two spheres' surfaces
 
 struct TwoSpheres {
   CollisionWorld world{CollisionSettings{kBase}};

@@ -25,8 +25,10 @@ std::vector<BodyId> dropMixedShapes(World& world) {
   addWall(world, Vec3(outer, kWall, outer), Vec3(0.0, -kWall, 0.0));
   addWall(world, Vec3(outer, kWall, outer), Vec3(0.0, kHeight + kWall, 0.0));
   for (const double side : {-1.0, 1.0}) {
-    addWall(world, Vec3(kWall, kHeight / 2, outer), Vec3(side * (kHalfWidth + kWall), kHeight / 2, 0.0));
-    addWall(world, Vec3(kHalfWidth, kHeight / 2, kWall), Vec3(0.0, kHeight / 2, side * (kHalfWidth + kWall)));
+    addWall(world, Vec3(kWall, kHeight / 2, outer),
+            Vec3(side * (kHalfWidth + kWall), kHeight / 2, 0.0));
+    addWall(world, Vec3(kHalfWidth, kHeight / 2, kWall),
+            Vec3(0.0, kHeight / 2, side * (kHalfWidth + kWall)));
   }
   // A fixed linear congruential sequence: the same pile on every run and platform.
   unsigned seed = 12345;
@@ -66,7 +68,8 @@ TEST(ClosedBox, APileOfMixedShapesSettlesWithoutGainingEnergyAndEndsAtRest) {
 
   auto potential = [&] {
     double total = 0.0;
-    for (const BodyId id : ids) total -= world.body(id).mass() * settings.gravity.dot(world.body(id).position());
+    for (const BodyId id : ids)
+      total -= world.body(id).mass() * settings.gravity.dot(world.body(id).position());
     return total;
   };
   const double potentialAtStart = potential();

@@ -85,7 +85,8 @@ Trajectory simulate(AngularIntegrator integrator) {
 // The splitting step itself at dt = 1/60: in a world a body that touches nothing takes the
 // free-flight method instead, so the substep method is driven directly.
 Trajectory simulateSplitting(int order, const SplittingAxes& axes) {
-  return run([&](Quat& q, Vec3& omega) { splitFreeRotation(q, omega, kInertia, kDt, order, axes); });
+  return run(
+      [&](Quat& q, Vec3& omega) { splitFreeRotation(q, omega, kInertia, kDt, order, axes); });
 }
 
 Trajectory simulateSplitting(int order) {
@@ -114,8 +115,8 @@ std::vector<double> referenceFlips() {
 }
 
 double degreesFromReferenceAt20s(const Trajectory& run) {
-  return run.orientations[kStepsTo20s].angularDistance(reference()[kStepsTo20s].orientation) * 180.0 /
-         std::numbers::pi;
+  return run.orientations[kStepsTo20s].angularDistance(reference()[kStepsTo20s].orientation) *
+         180.0 / std::numbers::pi;
 }
 
 double periodError(const Trajectory& run) {

@@ -23,26 +23,27 @@ constexpr double kMass = 2.0;    // kg
 constexpr double kSpeed = 2.0;   // m/s, of the incoming balls
 
 struct Chain {
-  int balls;      // in the row, the incoming ones included
-  int incoming;   // the first `incoming` balls arrive at kSpeed
-  double gap;     // m, between neighbours (the incoming ones start 10 cm before the rest)
-  double dt;      // s
+  int balls;     // in the row, the incoming ones included
+  int incoming;  // the first `incoming` balls arrive at kSpeed
+  double gap;    // m, between neighbours (the incoming ones start 10 cm before the rest)
+  double dt;     // s
   double restitution;
-  bool onFloor;   // resting on a frictionless floor under gravity, or floating without gravity
+  bool onFloor;  // resting on a frictionless floor under gravity, or floating without gravity
   std::string describe() const {
     std::ostringstream out;
     out << balls << " balls, " << incoming << " in, gap " << gap * 1000.0 << " mm, dt 1/"
-        << std::lround(1.0 / dt) << ", e " << restitution << (onFloor ? ", on a floor" : ", floating");
+        << std::lround(1.0 / dt) << ", e " << restitution
+        << (onFloor ? ", on a floor" : ", floating");
     return out.str();
   }
 };
 
 struct ChainRun {
-  std::vector<double> velocities;  // m/s along the row, at the end
-  double energyBefore, energyAfter;            // J, kinetic, of the balls
-  double momentumBefore, momentumAfter;        // kg m/s along the row
-  double largestStepGain = 0.0;                // J, the most kinetic energy any step added
-  double largestCrossSpeed = 0.0;              // m/s, across the row, at any step end
+  std::vector<double> velocities;        // m/s along the row, at the end
+  double energyBefore, energyAfter;      // J, kinetic, of the balls
+  double momentumBefore, momentumAfter;  // kg m/s along the row
+  double largestStepGain = 0.0;          // J, the most kinetic energy any step added
+  double largestCrossSpeed = 0.0;        // m/s, across the row, at any step end
 };
 
 double ballsEnergy(const World& world, const std::vector<BodyId>& ids) {
@@ -82,7 +83,8 @@ ChainRun runChain(const Chain& c) {
     energy = now;
     for (const BodyId id : ids) {
       const Vec3 v = world.body(id).linearVelocity();
-      run.largestCrossSpeed = std::max(run.largestCrossSpeed, c.onFloor ? std::abs(v.z()) : std::hypot(v.y(), v.z()));
+      run.largestCrossSpeed =
+          std::max(run.largestCrossSpeed, c.onFloor ? std::abs(v.z()) : std::hypot(v.y(), v.z()));
     }
   }
   run.energyAfter = energy;
@@ -105,7 +107,8 @@ TEST(ElasticChain, FiveBallsWithGapsSendTheLastOneOutAtTheIncomingSpeed) {
     const ChainRun run = runChain(c);
     EXPECT_NEAR(run.velocities[4], kSpeed, 1e-6) << c.describe() << ": " << listed(run.velocities);
     for (int i = 0; i < 4; ++i) {
-      EXPECT_LT(std::abs(run.velocities[i]), 1e-6) << c.describe() << ": " << listed(run.velocities);
+      EXPECT_LT(std::abs(run.velocities[i]), 1e-6)
+          << c.describe() << ": " << listed(run.velocities);
     }
     EXPECT_NEAR(run.energyAfter / run.energyBefore, 1.0, 1e-9) << c.describe();
   }
@@ -122,7 +125,8 @@ TEST(ElasticChain, ElasticRowsKeepMomentumAndEnergyAndWithGapsEndAsTwoBodyImpact
         for (double dt : {1.0 / 30.0, 1.0 / 60.0, 1.0 / 120.0, 1.0 / 240.0}) {
           const Chain c{balls, incoming, gap, dt, 1.0, false};
           const ChainRun run = runChain(c);
-          EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore) << c.describe();
+          EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore)
+              << c.describe();
           EXPECT_NEAR(run.energyAfter / run.energyBefore, 1.0, 1e-9) << c.describe();
           EXPECT_LT(run.largestCrossSpeed, 1e-12) << c.describe();
           if (gap == 0.0 && incoming > 1) continue;
@@ -145,10 +149,13 @@ TEST(ElasticChain, ARowOnAFrictionlessFloorBehavesAsAFloatingOne) {
     for (double gap : {0.0, 0.005}) {
       const Chain c{5, 1, gap, dt, 1.0, true};
       const ChainRun run = runChain(c);
-      EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore) << c.describe();
-      EXPECT_NEAR(run.velocities[4], kSpeed, 1e-6) << c.describe() << ": " << listed(run.velocities);
+      EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore)
+          << c.describe();
+      EXPECT_NEAR(run.velocities[4], kSpeed, 1e-6)
+          << c.describe() << ": " << listed(run.velocities);
       for (int i = 0; i < 4; ++i) {
-        EXPECT_LT(std::abs(run.velocities[i]), 1e-6) << c.describe() << ": " << listed(run.velocities);
+        EXPECT_LT(std::abs(run.velocities[i]), 1e-6)
+            << c.describe() << ": " << listed(run.velocities);
       }
       double alongRow = 0.0;
       for (double v : run.velocities) alongRow += 0.5 * kMass * v * v;
@@ -168,7 +175,8 @@ TEST(ElasticChain, NoImpactAddsEnergyWhateverTheRestitution) {
       for (double dt : {1.0 / 30.0, 1.0 / 60.0, 1.0 / 240.0}) {
         const Chain c{5, 2, gap, dt, e, false};
         const ChainRun run = runChain(c);
-        EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore) << c.describe();
+        EXPECT_NEAR(run.momentumAfter, run.momentumBefore, 1e-12 * run.momentumBefore)
+            << c.describe();
         EXPECT_LE(run.largestStepGain, 1e-6 * run.energyBefore) << c.describe();
         EXPECT_LE(run.energyAfter, run.energyBefore * (1.0 + 1e-12)) << c.describe();
       }
@@ -216,8 +224,8 @@ TEST(ElasticChain, AnOffCentreImpactOnABoxAddsNoEnergyAndFollowsTheImpulseLaw) {
           // starts at zero, and the ball's spin can take none.
           const Vec3 n(1.0, 0.0, 0.0);
           const Vec3 arm = Vec3(halfExtents.x(), offset.y(), offset.z()).cross(n);
-          const double k = 1.0 / ballMass + 1.0 / boxMass +
-                           arm.dot(world.body(box).inverseInertiaWorld() * arm);
+          const double k =
+              1.0 / ballMass + 1.0 / boxMass + arm.dot(world.body(box).inverseInertiaWorld() * arm);
           const double j = (1.0 + e) * speed / k;
           const double energyBefore = world.kineticEnergy();
           const Vec3 momentumBefore = world.linearMomentum();
@@ -230,7 +238,8 @@ TEST(ElasticChain, AnOffCentreImpactOnABoxAddsNoEnergyAndFollowsTheImpulseLaw) {
             if (!checkedImpact && world.body(b).linearVelocity().x() != -speed) {
               // The step of the impact; afterwards the spinning box may meet the ball again.
               checkedImpact = true;
-              EXPECT_NEAR(world.body(b).linearVelocity().x(), -speed + j / ballMass, 1e-9) << c.describe();
+              EXPECT_NEAR(world.body(b).linearVelocity().x(), -speed + j / ballMass, 1e-9)
+                  << c.describe();
               EXPECT_NEAR(world.body(box).linearVelocity().x(), -j / boxMass, 1e-9) << c.describe();
               const double kept = world.kineticEnergy() / energyBefore;
               // Within the impact's step the spinning box wobbles by a few 1e-12 (see below).

@@ -95,9 +95,12 @@ TEST(Forces, BodyRelativeResponseDoesNotDependOnOrientation) {
     const BodyRelativeResponse a = respond(Quat::Identity(), integrator);
     const BodyRelativeResponse b = respond(turned, integrator);
     // Linear velocity is constant after the first step but expressed in the (rotating) body frame,
-    // so compare in body axes after identical rotation histories; 1e-12 allows round-off of 30 steps.
-    EXPECT_TRUE(a.angular.isApprox(b.angular, 1e-12)) << a.angular.transpose() << " vs " << b.angular.transpose();
-    EXPECT_TRUE(a.linear.isApprox(b.linear, 1e-12)) << a.linear.transpose() << " vs " << b.linear.transpose();
+    // so compare in body axes after identical rotation histories; 1e-12 allows round-off of 30
+    // steps.
+    EXPECT_TRUE(a.angular.isApprox(b.angular, 1e-12))
+        << a.angular.transpose() << " vs " << b.angular.transpose();
+    EXPECT_TRUE(a.linear.isApprox(b.linear, 1e-12))
+        << a.linear.transpose() << " vs " << b.linear.transpose();
     EXPECT_GT(a.angular.norm(), 0.01);  // the push really did spin the body
   }
 }
@@ -109,7 +112,8 @@ TEST(Impulses, OffCentreImpulseChangesVelocityAtOnce) {
   const Vec3 impulse(0.0, 2.0, 0.0), arm(0.5, 0.0, 1.0);
   world.applyImpulseAtPosition(id, impulse, body.position() + arm);
   EXPECT_TRUE(body.linearVelocity().isApprox(impulse / body.mass(), 1e-15));
-  EXPECT_TRUE(body.angularVelocity().isApprox(body.inverseInertiaWorld() * arm.cross(impulse), 1e-15));
+  EXPECT_TRUE(
+      body.angularVelocity().isApprox(body.inverseInertiaWorld() * arm.cross(impulse), 1e-15));
   world.applyAngularImpulse(id, Vec3(0.0, 0.0, 1.0));
   world.applyLinearImpulse(id, Vec3(1.0, 0.0, 0.0));
   EXPECT_NEAR(body.linearVelocity().x(), 0.5, 1e-15);

@@ -34,7 +34,8 @@ constexpr double kMu = 0.5;
 // A point mass on a plane with normal `normal`, launched at `velocity` (in the plane), under
 // gravity and Coulomb friction kMu, integrated at substep h. Returns its displacement once it
 // stops (or after `seconds`).
-Vec3 pointMassSlide(const Vec3& normal, Vec3 velocity, const Vec3& gravity, double h, double seconds) {
+Vec3 pointMassSlide(const Vec3& normal, Vec3 velocity, const Vec3& gravity, double h,
+                    double seconds) {
   const double normalLoad = -gravity.dot(normal);  // per unit mass
   const Vec3 alongPlane = gravity - gravity.dot(normal) * normal;
   Vec3 displacement = Vec3::Zero();
@@ -48,19 +49,18 @@ Vec3 pointMassSlide(const Vec3& normal, Vec3 velocity, const Vec3& gravity, doub
 }
 
 struct SlideCase {
-  Quat tilt;          // of the floor
-  double direction;   // rad, of the launch in the floor's plane, about its normal
-  double yaw;         // rad, of the body about the floor's normal
-  double speed;       // m/s
-  double dt;          // s
-  Vec3 halfExtents;   // m, of the box
+  Quat tilt;         // of the floor
+  double direction;  // rad, of the launch in the floor's plane, about its normal
+  double yaw;        // rad, of the body about the floor's normal
+  double speed;      // m/s
+  double dt;         // s
+  Vec3 halfExtents;  // m, of the box
   std::string describe() const {
     std::ostringstream out;
     out << "direction " << direction * 180.0 / 3.141592653589793 << " deg, yaw "
         << yaw * 180.0 / 3.141592653589793 << " deg, " << speed << " m/s, dt 1/"
-        << std::lround(1.0 / dt) << ", half extents " << halfExtents.transpose()
-        << ", floor tilt " << 2.0 * std::acos(std::min(1.0, std::abs(tilt.w()))) * 180.0 / 3.141592653589793
-        << " deg";
+        << std::lround(1.0 / dt) << ", half extents " << halfExtents.transpose() << ", floor tilt "
+        << 2.0 * std::acos(std::min(1.0, std::abs(tilt.w()))) * 180.0 / 3.141592653589793 << " deg";
     return out.str();
   }
 };
@@ -84,8 +84,7 @@ void expectSlideMatchesPointMass(const SlideCase& c, double seconds) {
   def.friction = kMu;
   def.orientation = c.tilt * Quat(Eigen::AngleAxisd(c.yaw, Vec3::UnitY()));
   def.position = c.tilt * Vec3(0.0, c.halfExtents.y(), 0.0);
-  def.linearVelocity =
-      c.speed * (c.tilt * Vec3(std::cos(c.direction), 0.0, std::sin(c.direction)));
+  def.linearVelocity = c.speed * (c.tilt * Vec3(std::cos(c.direction), 0.0, std::sin(c.direction)));
   const BodyId id = world.createBody(def);
   const Vec3 start = world.body(id).position();
   const int steps = static_cast<int>(std::lround(seconds / c.dt));
@@ -93,8 +92,9 @@ void expectSlideMatchesPointMass(const SlideCase& c, double seconds) {
   const Vec3 moved = world.body(id).position() - start;
   const Vec3 expected = pointMassSlide(normal, def.linearVelocity, settings.gravity,
                                        c.dt / settings.substeps, steps * c.dt);
-  EXPECT_LT((moved - expected).norm(), 0.005 * expected.norm()) << c.describe() << "\n  moved "
-      << moved.transpose() << ", point mass " << expected.transpose();
+  EXPECT_LT((moved - expected).norm(), 0.005 * expected.norm())
+      << c.describe() << "\n  moved " << moved.transpose() << ", point mass "
+      << expected.transpose();
   EXPECT_LT(world.body(id).linearVelocity().norm(), 1e-3) << c.describe() << ": still sliding";
 }
 
@@ -105,8 +105,9 @@ TEST(FrictionCone, ASlideOnTheFloorEndsWhereThePointMassEndsInAnyDirection) {
     for (double speed : {2.0, 5.0}) {
       for (double direction : {0.0, 30.0, 45.0, 100.0, 225.0, 300.0}) {
         for (double yaw : {0.0, 17.0, 45.0}) {
-          expectSlideMatchesPointMass(
-              {Quat::Identity(), degrees(direction), degrees(yaw), speed, dt, Vec3::Constant(0.5)}, 2.0);
+          expectSlideMatchesPointMass({Quat::Identity(), degrees(direction), degrees(yaw), speed,
+                                       dt, Vec3::Constant(0.5)},
+                                      2.0);
         }
       }
     }
@@ -119,8 +120,9 @@ TEST(FrictionCone, ABoxWithUnequalSidesSlidesLikeThePointMassToo) {
   for (double dt : {1.0 / 60.0, 1.0 / 240.0}) {
     for (double direction : {0.0, 45.0, 160.0}) {
       for (double yaw : {0.0, 30.0, 70.0}) {
-        expectSlideMatchesPointMass(
-            {Quat::Identity(), degrees(direction), degrees(yaw), 4.0, dt, Vec3(0.6, 0.3, 0.4)}, 2.0);
+        expectSlideMatchesPointMass({Quat::Identity(), degrees(direction), degrees(yaw), 4.0, dt,
+                                     Vec3(0.6, 0.3, 0.4)},
+                                    2.0);
       }
     }
   }
@@ -181,11 +183,13 @@ TEST(FrictionCone, ABoxOnADiagonalSlopeSlidesDownTheFallLineAtTheCoulombAccelera
       slope.run(3.0, dt);
       const Vec3 v2 = slope.world.body(slope.body).linearVelocity();
       const double expected = kG * (std::sin(angle) - kMu * std::cos(angle));
-      EXPECT_NEAR((v2 - v1).norm() / 3.0 / expected, 1.0, 0.005) << "angle " << angle << ", dt " << dt;
+      EXPECT_NEAR((v2 - v1).norm() / 3.0 / expected, 1.0, 0.005)
+          << "angle " << angle << ", dt " << dt;
       const Vec3 normal = slope.tilt * Vec3::UnitY();
       const Vec3 gravity(0.0, -kG, 0.0);
       const Vec3 fallLine = (gravity - gravity.dot(normal) * normal).normalized();
-      EXPECT_GT((v2 - v1).normalized().dot(fallLine), 0.99999) << "angle " << angle << ", dt " << dt;
+      EXPECT_GT((v2 - v1).normalized().dot(fallLine), 0.99999)
+          << "angle " << angle << ", dt " << dt;
     }
   }
 }

@@ -27,8 +27,10 @@ std::vector<BodyId> pourPile(World& world, unsigned seed) {
   const double halfWidth = 2.0, height = 3.0, wall = 0.25;
   addWall(world, Vec3(halfWidth + 2 * wall, wall, halfWidth + 2 * wall), Vec3(0.0, -wall, 0.0));
   for (const double side : {-1.0, 1.0}) {
-    addWall(world, Vec3(wall, height / 2, halfWidth + 2 * wall), Vec3(side * (halfWidth + wall), height / 2, 0.0));
-    addWall(world, Vec3(halfWidth, height / 2, wall), Vec3(0.0, height / 2, side * (halfWidth + wall)));
+    addWall(world, Vec3(wall, height / 2, halfWidth + 2 * wall),
+            Vec3(side * (halfWidth + wall), height / 2, 0.0));
+    addWall(world, Vec3(halfWidth, height / 2, wall),
+            Vec3(0.0, height / 2, side * (halfWidth + wall)));
   }
   auto uniform = [&seed] {
     seed = seed * 1664525u + 1013904223u;
@@ -43,8 +45,9 @@ std::vector<BodyId> pourPile(World& world, unsigned seed) {
       case 1: def.shape = collision::Box{Vec3(size, size * (0.6 + 0.8 * uniform()), size)}; break;
       default: def.shape = collision::Cone{size, 2.0 * size}; break;
     }
-    def.position = Vec3(-1.5 + 0.5 * (i % 6) + 0.05 * uniform(), 0.4 + 0.6 * (i / 36) + 0.1 * uniform(),
-                        -1.5 + 0.5 * ((i / 6) % 6) + 0.05 * uniform());
+    def.position =
+        Vec3(-1.5 + 0.5 * (i % 6) + 0.05 * uniform(), 0.4 + 0.6 * (i / 36) + 0.1 * uniform(),
+             -1.5 + 0.5 * ((i / 6) % 6) + 0.05 * uniform());
     const Vec3 axis = Vec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5).normalized();
     def.orientation = Quat(Eigen::AngleAxisd(6.28 * uniform(), axis));
     def.linearVelocity = Vec3(uniform() - 0.5, 0.0, uniform() - 0.5);

@@ -20,9 +20,9 @@ using testing::groundSlab;
 constexpr double kDt = 1.0 / 60.0;
 
 struct PushOut {
-  double fastest = 0.0;       // m/s, the largest speed any body had after any step
-  double fastestShift = 0.0;  // m/s, the largest distance a body moved in one step, over dt
-  double deepest = 0.0;       // m, the deepest overlap left at the end
+  double fastest = 0.0;            // m/s, the largest speed any body had after any step
+  double fastestShift = 0.0;       // m/s, the largest distance a body moved in one step, over dt
+  double deepest = 0.0;            // m, the deepest overlap left at the end
   double secondsToResolve = -1.0;  // s until no overlap was deeper than kResolved (-1: never)
 };
 
@@ -129,9 +129,11 @@ TEST_P(PushOutTest, BoxSunkIntoTheFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSolvers, PushOutTest,
-                         ::testing::Values(ContactSolver::SoftStep, ContactSolver::SequentialImpulse),
+                         ::testing::Values(ContactSolver::SoftStep,
+                                           ContactSolver::SequentialImpulse),
                          [](const auto& info) {
-                           return info.param == ContactSolver::SoftStep ? "SoftStep" : "SequentialImpulse";
+                           return info.param == ContactSolver::SoftStep ? "SoftStep"
+                                                                        : "SequentialImpulse";
                          });
 
 }  // namespace

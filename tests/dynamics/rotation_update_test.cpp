@@ -31,9 +31,11 @@ double spinAngleAfterOneSecond(RotationUpdate update, AngularIntegrator integrat
 
 TEST(RotationUpdate, ExponentialMapGivesTheExactAngle) {
   const double omega = 2.5;  // 2.5 rad in one second: below pi, so the angle is unambiguous
-  for (AngularIntegrator integrator : {AngularIntegrator::Tutorial, AngularIntegrator::ImplicitGyroscopic,
-                                       AngularIntegrator::Symplectic2, AngularIntegrator::Symplectic4}) {
-    EXPECT_NEAR(spinAngleAfterOneSecond(RotationUpdate::ExponentialMap, integrator, omega), omega, 1e-12);
+  for (AngularIntegrator integrator :
+       {AngularIntegrator::Tutorial, AngularIntegrator::ImplicitGyroscopic,
+        AngularIntegrator::Symplectic2, AngularIntegrator::Symplectic4}) {
+    EXPECT_NEAR(spinAngleAfterOneSecond(RotationUpdate::ExponentialMap, integrator, omega), omega,
+                1e-12);
   }
 }
 

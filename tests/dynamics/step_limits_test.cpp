@@ -32,7 +32,8 @@ TEST_P(StepLimitsTower, EveryAcceptedStepKeepsATowerStanding) {
   World world;
   world.createBody(testing::groundSlab());
   std::vector<BodyId> cubes;
-  for (int i = 0; i < 10; ++i) cubes.push_back(world.createBody(testing::cube(Vec3(0.0, 0.5 + i, 0.0))));
+  for (int i = 0; i < 10; ++i)
+    cubes.push_back(world.createBody(testing::cube(Vec3(0.0, 0.5 + i, 0.0))));
   const int steps = static_cast<int>(std::lround(20.0 / dt));
   for (int i = 0; i < steps; ++i) {
     world.step(dt);

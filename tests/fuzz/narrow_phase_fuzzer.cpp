@@ -30,8 +30,10 @@ collision::Shape shape(FuzzedDataProvider& in) {
 Pose pose(FuzzedDataProvider& in, double reach) {
   Pose p;
   for (int i = 0; i < 3; ++i) p.position[i] = in.ConsumeFloatingPointInRange<double>(-reach, reach);
-  Quat q(in.ConsumeFloatingPointInRange<double>(-1, 1), in.ConsumeFloatingPointInRange<double>(-1, 1),
-         in.ConsumeFloatingPointInRange<double>(-1, 1), in.ConsumeFloatingPointInRange<double>(-1, 1));
+  Quat q(in.ConsumeFloatingPointInRange<double>(-1, 1),
+         in.ConsumeFloatingPointInRange<double>(-1, 1),
+         in.ConsumeFloatingPointInRange<double>(-1, 1),
+         in.ConsumeFloatingPointInRange<double>(-1, 1));
   p.orientation = q.norm() > 1e-6 ? q.normalized() : Quat::Identity();
   return p;
 }

@@ -35,9 +35,11 @@ std::vector<double> motionState(const World& world) {
 }
 
 // memcmp rather than ==, so that -0 against +0 or two different NaNs also count as differences.
-::testing::AssertionResult bitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
+::testing::AssertionResult bitIdentical(const std::vector<double>& a,
+                                        const std::vector<double>& b) {
   if (a.size() != b.size()) {
-    return ::testing::AssertionFailure() << "state sizes differ: " << a.size() << " vs " << b.size();
+    return ::testing::AssertionFailure()
+           << "state sizes differ: " << a.size() << " vs " << b.size();
   }
   if (std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0) {
     return ::testing::AssertionSuccess();

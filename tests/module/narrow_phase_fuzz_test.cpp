@@ -42,7 +42,8 @@ public:
       case 1: {  // a quarter or half turn: faces and edges exactly aligned
         const Vec3 axes[] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
         const double angle = std::uniform_int_distribution<int>(1, 3)(random_) * std::acos(0.0);
-        return Quat(Eigen::AngleAxisd(angle, axes[std::uniform_int_distribution<int>(0, 2)(random_)]));
+        return Quat(
+            Eigen::AngleAxisd(angle, axes[std::uniform_int_distribution<int>(0, 2)(random_)]));
       }
       default: {
         std::normal_distribution<double> n;
@@ -63,16 +64,17 @@ public:
   void pair(collision::Shape& a, Pose& poseA, collision::Shape& b, Pose& poseB, double& margin) {
     a = shape();
     b = shape();
-    poseA = {Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) * (chance(0.2) ? 1e3 : 1.0), rotation()};
+    poseA = {Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) * (chance(0.2) ? 1e3 : 1.0),
+             rotation()};
     poseB.orientation = chance(0.1) ? poseA.orientation : rotation();
     const double reach = extent(a) + extent(b);
     Vec3 offset(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
     switch (std::uniform_int_distribution<int>(0, 4)(random_)) {
-      case 0: offset.setZero(); break;                                  // coincident centres
-      case 1: offset *= 1e-9 * reach; break;                            // nearly coincident
-      case 2: offset *= 0.1 * std::min(extent(a), extent(b)); break;    // deep overlap
-      case 3: offset *= reach; break;                                   // around touching
-      default: offset *= 3.0 * reach; break;                            // mostly apart
+      case 0: offset.setZero(); break;                                // coincident centres
+      case 1: offset *= 1e-9 * reach; break;                          // nearly coincident
+      case 2: offset *= 0.1 * std::min(extent(a), extent(b)); break;  // deep overlap
+      case 3: offset *= reach; break;                                 // around touching
+      default: offset *= 3.0 * reach; break;                          // mostly apart
     }
     poseB.position = poseA.position + offset;
     const int m = std::uniform_int_distribution<int>(0, 2)(random_);
@@ -80,7 +82,9 @@ public:
   }
 
 private:
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random_);
+  }
   bool chance(double p) { return std::bernoulli_distribution(p)(random_); }
   std::mt19937_64 random_;
 };

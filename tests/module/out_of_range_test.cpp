@@ -24,10 +24,14 @@ TEST(ModuleRobustness, FarAwayBodiesAreRefusedBeforeTheyReachTheBroadphase) {
   BodyDef far;
   far.shape = collision::Sphere{0.3};
   far.position = Vec3(0.0, 1e160, 0.0);
-  EXPECT_TRUE(throwsErrorMentioning([&] { world.createBody(far); }, {"position", "1e+160", "1e7 m"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { world.createBody(far); }, {"position", "1e+160", "1e7 m"}));
   const BodyId first = world.bodyIds().front();
   EXPECT_TRUE(throwsErrorMentioning(
-      [&] { world.setPose(first, Pose{Vec3(2e7, 0.0, 0.0), Quat::Identity()}); }, {"position"}));
+      [&] {
+        world.setPose(first, Pose{Vec3(2e7, 0.0, 0.0), Quat::Identity()});
+      },
+      {"position"}));
   world.step(1.0 / 60.0);  // and the world still steps
   EXPECT_EQ(world.bodyCount(), 100u);
 }
@@ -41,7 +45,8 @@ TEST(ModuleRobustness, ABodyFlungBeyondTheWorldsExtentIsRefusedByTheStep) {
   def.position = Vec3(0.0, 0.0, 9.9e6);
   def.linearVelocity = Vec3(0.0, 0.0, 1e7);  // reaches 1e7 m within one step
   const BodyId comet = world.createBody(def);
-  EXPECT_TRUE(throwsErrorMentioning([&] { world.step(1.0 / 60.0); }, {"comet", "beyond the world's bounds"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { world.step(1.0 / 60.0); },
+                                    {"comet", "beyond the world's bounds"}));
   EXPECT_EQ(world.body(comet).position(), def.position);  // restored
 }
 

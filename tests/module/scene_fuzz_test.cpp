@@ -48,7 +48,9 @@ public:
   }
 
 private:
-  std::size_t below(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(random_); }
+  std::size_t below(std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(random_);
+  }
 
   std::string flipBytes(std::string text) {
     const std::size_t flips = 1 + below(8);
@@ -61,10 +63,27 @@ private:
   // Numbers a parser or a solver can choke on, written as text so that even ones JSON cannot
   // hold (1e400, NaN) reach the reader.
   std::string replaceNumber(std::string text) {
-    static const char* const kLiterals[] = {
-        "1e308", "-1e308", "1e400", "-1e400", "1e-400", "5e-324", "NaN", "Infinity", "-0",
-        "1.7976931348623157e308", "99999999999999999999999", "-9223372036854775809",
-        "4294967297", "2147483648", "-2147483649", "0", "-1", "1e20", "0.5", "\"7\"", "null"};
+    static const char* const kLiterals[] = {"1e308",
+                                            "-1e308",
+                                            "1e400",
+                                            "-1e400",
+                                            "1e-400",
+                                            "5e-324",
+                                            "NaN",
+                                            "Infinity",
+                                            "-0",
+                                            "1.7976931348623157e308",
+                                            "99999999999999999999999",
+                                            "-9223372036854775809",
+                                            "4294967297",
+                                            "2147483648",
+                                            "-2147483649",
+                                            "0",
+                                            "-1",
+                                            "1e20",
+                                            "0.5",
+                                            "\"7\"",
+                                            "null"};
     std::vector<std::size_t> starts;
     for (std::size_t i = 0; i < text.size(); ++i) {
       const bool digit = (text[i] >= '0' && text[i] <= '9') || text[i] == '-';
@@ -79,7 +98,9 @@ private:
       const std::size_t start = starts[below(starts.size())];
       if (start >= text.size()) continue;
       std::size_t end = start;
-      while (end < text.size() && std::string_view("0123456789+-.eE").find(text[end]) != std::string_view::npos) ++end;
+      while (end < text.size() &&
+             std::string_view("0123456789+-.eE").find(text[end]) != std::string_view::npos)
+        ++end;
       text.replace(start, end - start, kLiterals[below(std::size(kLiterals))]);
     }
     return text;
@@ -88,7 +109,8 @@ private:
   // A piece of the file pasted somewhere else in it.
   std::string splice(std::string text) {
     if (text.size() < 2) return text;
-    const std::size_t from = below(text.size()), length = below(std::min<std::size_t>(200, text.size() - from)) + 1;
+    const std::size_t from = below(text.size()),
+                      length = below(std::min<std::size_t>(200, text.size() - from)) + 1;
     const std::string piece = text.substr(from, length);
     text.insert(below(text.size()), piece);
     return text;
@@ -158,16 +180,20 @@ private:
 
 TEST(ModuleSceneFuzz, MutatedSceneFilesParseOrThrowSceneErrors) {
   std::vector<std::string> originals;
-  for (const std::string& name : builtinSceneNames()) originals.push_back(readFile(builtinSceneFile(name)));
-  for (const std::string& text : originals) ASSERT_EQ(checkSceneText(text), "") << "an unmodified scene";
+  for (const std::string& name : builtinSceneNames())
+    originals.push_back(readFile(builtinSceneFile(name)));
+  for (const std::string& text : originals)
+    ASSERT_EQ(checkSceneText(text), "") << "an unmodified scene";
 
   SceneMutator mutator(7);
   int done = 0, failures = 0;
   for (; done < kInputs; ++done) {
-    const std::string input = mutator.mutate(originals[static_cast<std::size_t>(done) % originals.size()]);
+    const std::string input =
+        mutator.mutate(originals[static_cast<std::size_t>(done) % originals.size()]);
     const std::string problem = checkSceneText(input);
     if (!problem.empty() && ++failures <= 5) {
-      ADD_FAILURE() << "input " << done << ": " << problem << "\n  input starts: " << input.substr(0, 300);
+      ADD_FAILURE() << "input " << done << ": " << problem
+                    << "\n  input starts: " << input.substr(0, 300);
     }
   }
   EXPECT_EQ(failures, 0);

@@ -24,7 +24,7 @@ namespace {
 
 using Bytes = std::vector<std::byte>;
 constexpr double kHuge = std::numeric_limits<double>::max();
-constexpr double kTiny = std::numeric_limits<double>::min();         // smallest normal
+constexpr double kTiny = std::numeric_limits<double>::min();  // smallest normal
 constexpr double kDenormal = std::numeric_limits<double>::denorm_min();
 
 struct Candidate {
@@ -47,7 +47,8 @@ std::string number(double x) {
 
 std::vector<Candidate> candidates() {
   std::vector<Candidate> out;
-  auto add = [&](std::string what, const std::function<void(BodyDef&)>& edit, BodyDef def = ball()) {
+  auto add = [&](std::string what, const std::function<void(BodyDef&)>& edit,
+                 BodyDef def = ball()) {
     edit(def);
     def.name = what;
     out.push_back({std::move(what), std::move(def)});
@@ -60,15 +61,17 @@ std::vector<Candidate> candidates() {
       d.position.y() = 0.011;
     });
     add("density " + number(mass), [&](BodyDef& d) { d.density = mass; });
-    add("mass properties " + number(mass),
-        [&](BodyDef& d) { d.massProperties = MassProperties{mass, Vec3(mass, mass, 1.5 * mass)}; });
+    add("mass properties " + number(mass), [&](BodyDef& d) {
+      d.massProperties = MassProperties{mass, Vec3(mass, mass, 1.5 * mass)};
+    });
     add("thin shell " + number(mass), [&](BodyDef& d) {
       d.mass = mass;
       d.massDistribution = MassDistribution::ThinShell;
     });
   }
   for (const double size : {kDenormal, kTiny, 1e-300, 1e-9, 1e5}) {
-    add("sphere " + number(size), [](BodyDef&) {}, ball(size));
+    add(
+        "sphere " + number(size), [](BodyDef&) {}, ball(size));
     add("flat box " + number(size), [&](BodyDef& d) {
       d.shape = collision::Box{Vec3(1e5, size, 0.5)};
       d.position = Vec3(0.0, 3.0, 0.0);
@@ -155,10 +158,12 @@ std::unique_ptr<World> worldWith(const WorldSettings& settings) {
     const Bytes first = saveSnapshot(*worlds[0]);
     for (std::size_t k = 1; k < worlds.size(); ++k) {
       if (errors[k] != errors[0]) {
-        return ::testing::AssertionFailure() << "step " << i << ": \"" << errors[0] << "\" vs \"" << errors[k] << "\"";
+        return ::testing::AssertionFailure()
+               << "step " << i << ": \"" << errors[0] << "\" vs \"" << errors[k] << "\"";
       }
       const std::vector<double> a = fingerprint(*worlds[0]), b = fingerprint(*worlds[k]);
-      // Bits, not values: a NaN in a derived field (0 times an infinite inverse) equals itself here.
+      // Bits, not values: a NaN in a derived field (0 times an infinite inverse) equals itself
+      // here.
       if (saveSnapshot(*worlds[k]) != first || a.size() != b.size() ||
           std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) != 0) {
         return ::testing::AssertionFailure() << "world " << k << " differs after step " << i;
@@ -177,7 +182,8 @@ std::unique_ptr<World> worldWith(const WorldSettings& settings) {
   } catch (const Error& e) {
     return ::testing::AssertionFailure() << "its own snapshot was refused: " << e.what();
   }
-  if (saveSnapshot(fresh) != snapshot) return ::testing::AssertionFailure() << "restored, it saves differently";
+  if (saveSnapshot(fresh) != snapshot)
+    return ::testing::AssertionFailure() << "restored, it saves differently";
   std::unique_ptr<World> busy = worldWith(WorldSettings{});
   for (int i = 0; i < 5; ++i) busy->step(1.0 / 60.0);
   restoreSnapshot(*busy, snapshot);
@@ -231,7 +237,8 @@ TEST(ModuleSnapshotExtremes, EveryAcceptedBodyRestoresAndContinues) {
         } catch (const Error&) {
         }
       }
-      ASSERT_TRUE(restoresAndContinues(*world, 10)) << c.what << (sleeping ? ", sleeping" : "") << ", later";
+      ASSERT_TRUE(restoresAndContinues(*world, 10))
+          << c.what << (sleeping ? ", sleeping" : "") << ", later";
     }
   }
   // The ordinary candidates at least must be accepted, or this tests nothing.
@@ -249,7 +256,8 @@ TEST(ModuleSnapshotExtremes, AMixedWorldWithSleepAndReusedSlotsRestoresAndContin
   for (const Candidate& c : candidates()) {
     BodyDef def = c.def;
     // Spread out near the floor, unless the candidate is about where it is.
-    if (c.what.rfind("far", 0) != 0 && def.position.norm() < 10.0) def.position.x() += 0.6 * (x++ % 12) - 3.0;
+    if (c.what.rfind("far", 0) != 0 && def.position.norm() < 10.0)
+      def.position.x() += 0.6 * (x++ % 12) - 3.0;
     try {
       ids.push_back(world->createBody(def));
     } catch (const Error&) {

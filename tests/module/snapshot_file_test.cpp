@@ -56,7 +56,8 @@ std::string contents(const fs::path& file) {
 
 void writeFile(const fs::path& file, const Bytes& bytes) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 class ModuleSnapshotFile : public ::testing::Test {
@@ -73,7 +74,8 @@ protected:
   void TearDown() override { fs::remove_all(dir); }
 
   // Restoring `file` throws tumble::Error naming it and the reason; the target is unchanged.
-  ::testing::AssertionResult restoreRefused(const fs::path& file, std::initializer_list<std::string> fragments) {
+  ::testing::AssertionResult restoreRefused(const fs::path& file,
+                                            std::initializer_list<std::string> fragments) {
     std::vector<std::string> all{"snapshot '" + file.string() + "'"};
     all.insert(all.end(), fragments.begin(), fragments.end());
     try {
@@ -82,7 +84,8 @@ protected:
     } catch (const Error& e) {
       for (const std::string& f : all) {
         if (std::string(e.what()).find(f) == std::string::npos) {
-          return ::testing::AssertionFailure() << "\"" << e.what() << "\" does not mention \"" << f << "\"";
+          return ::testing::AssertionFailure()
+                 << "\"" << e.what() << "\" does not mention \"" << f << "\"";
         }
       }
     } catch (const std::exception& e) {
@@ -95,7 +98,8 @@ protected:
   // The directory holds exactly these names: no temporary was left behind.
   ::testing::AssertionResult holdsOnly(std::vector<std::string> names) {
     std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(dir)) found.push_back(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(dir))
+      found.push_back(entry.path().filename().string());
     std::sort(found.begin(), found.end());
     std::sort(names.begin(), names.end());
     if (found != names) {
@@ -170,14 +174,16 @@ TEST_F(ModuleSnapshotFile, AFileShorterOrLongerThanItsHeaderSaysIsRefused) {
   const fs::path file = dir / "x.snap";
   Bytes shorter(saved.begin(), saved.end() - 10);
   writeFile(file, shorter);
-  EXPECT_TRUE(restoreRefused(file, {"truncated at byte " + std::to_string(shorter.size()), "the header promises"}));
+  EXPECT_TRUE(restoreRefused(file, {"truncated at byte " + std::to_string(shorter.size()),
+                                    "the header promises"}));
   Bytes headerOnly(saved.begin(), saved.begin() + 20);
   writeFile(file, headerOnly);
   EXPECT_TRUE(restoreRefused(file, {"truncated at byte 20"}));
   Bytes longer = saved;
   longer.insert(longer.end(), 10, std::byte{7});
   writeFile(file, longer);
-  EXPECT_TRUE(restoreRefused(file, {"header: 10 unexpected bytes after the payload's " + std::to_string(saved.size() - 28)}));
+  EXPECT_TRUE(restoreRefused(file, {"header: 10 unexpected bytes after the payload's " +
+                                    std::to_string(saved.size() - 28)}));
 }
 
 // A header that promises more than kMaxSnapshotBytes is refused before anything is allocated,
@@ -194,9 +200,11 @@ TEST_F(ModuleSnapshotFile, TheReadIsBoundedByTheHeaderAndTheMaximum) {
   writeFile(file, saved);
   const off_t sparse = off_t{8} << 30;
   ASSERT_EQ(::truncate(file.c_str(), sparse), 0);
-  EXPECT_TRUE(restoreRefused(file, {std::to_string(sparse - static_cast<off_t>(saved.size())) + " unexpected bytes"}));
+  EXPECT_TRUE(restoreRefused(file, {std::to_string(sparse - static_cast<off_t>(saved.size())) +
+                                    " unexpected bytes"}));
   // The same bytes in memory are refused the same way.
-  EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(target, huge); }, {"payload length", "at most"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { restoreSnapshot(target, huge); }, {"payload length", "at most"}));
 }
 
 // ---- writing ---------------------------------------------------------------------------------
@@ -224,7 +232,8 @@ TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceADirectory) {
   const fs::path file = dir / "x.snap";
   fs::create_directory(file);
   EXPECT_TRUE(throwsErrorMentioning([&] { saveSnapshot(*source, file); },
-                                    {"snapshot '" + file.string() + "'", "it is a directory, not a regular file"}));
+                                    {"snapshot '" + file.string() + "'",
+                                     "it is a directory, not a regular file"}));
   EXPECT_TRUE(fs::is_directory(file));
   EXPECT_TRUE(holdsOnly({"x.snap"}));
 }
@@ -232,7 +241,8 @@ TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceADirectory) {
 TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceAFifo) {
   const fs::path file = dir / "x.snap";
   ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0);
-  EXPECT_TRUE(throwsErrorMentioning([&] { saveSnapshot(*source, file); }, {file.string(), "it is a FIFO"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { saveSnapshot(*source, file); }, {file.string(), "it is a FIFO"}));
   EXPECT_TRUE(fs::is_fifo(fs::symlink_status(file)));
   EXPECT_TRUE(holdsOnly({"x.snap"}));
 }
@@ -242,8 +252,9 @@ TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceAFifo) {
 TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceADevice) {
   fs::path device = dir / "null.snap";
   if (::mknod(device.c_str(), S_IFCHR | 0600, makedev(1, 3)) != 0) device = "/dev/null";
-  EXPECT_TRUE(throwsErrorMentioning([&] { saveSnapshot(*source, device); },
-                                    {device.string(), "it is a character device, not a regular file"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { saveSnapshot(*source, device); },
+                            {device.string(), "it is a character device, not a regular file"}));
   EXPECT_TRUE(fs::is_character_file(fs::symlink_status(device)));
   if (device != "/dev/null") {
     EXPECT_TRUE(holdsOnly({"null.snap"}));
@@ -254,7 +265,8 @@ TEST_F(ModuleSnapshotFile, SaveRefusesToReplaceASymbolicLink) {
   const fs::path real = dir / "real.snap", link = dir / "x.snap";
   std::ofstream(real) << "kept";
   fs::create_symlink(real, link);
-  EXPECT_TRUE(throwsErrorMentioning([&] { saveSnapshot(*source, link); }, {link.string(), "it is a symbolic link"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { saveSnapshot(*source, link); },
+                                    {link.string(), "it is a symbolic link"}));
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(contents(real), "kept");
   EXPECT_TRUE(holdsOnly({"real.snap", "x.snap"}));
@@ -273,7 +285,8 @@ TEST_F(ModuleSnapshotFile, AFailedWriteRemovesTheTemporaryAndKeepsTheOldFile) {
   rlimit small = old;
   small.rlim_cur = 64;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const auto result = throwsErrorMentioning([&] { saveSnapshot(target, file); }, {file.string(), "cannot be written"});
+  const auto result = throwsErrorMentioning([&] { saveSnapshot(target, file); },
+                                            {file.string(), "cannot be written"});
   ::setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, previous);
   EXPECT_TRUE(result);

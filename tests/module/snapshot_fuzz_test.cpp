@@ -82,7 +82,9 @@ std::string exercise(World& world, const model::Snapshot& accepted) {
   };
   auto affordable = [](const World& w) {
     const WorldSettings& s = w.settings();
-    return static_cast<double>(w.bodyCount() + 1) * s.substeps * (s.iterations + s.relaxIterations + 1) <= 20000.0;
+    return static_cast<double>(w.bodyCount() + 1) * s.substeps *
+               (s.iterations + s.relaxIterations + 1) <=
+           20000.0;
   };
   auto step = [&](World& w, int count) {
     for (int i = 0; i < count && affordable(w); ++i) {
@@ -104,7 +106,8 @@ std::string exercise(World& world, const model::Snapshot& accepted) {
       }
       if (issuedBefore(id) || !w.isValid(id)) {
         std::ostringstream out;
-        out << "createBody issued {" << id.index << ", " << id.generation << "}, issued before or never issued";
+        out << "createBody issued {" << id.index << ", " << id.generation
+            << "}, issued before or never issued";
         return out.str();
       }
     }
@@ -127,7 +130,8 @@ std::string exercise(World& world, const model::Snapshot& accepted) {
     restoreSnapshot(churned, saveSnapshot(world));
     if (std::string p = churn(churned); !p.empty()) return p;
     step(churned, 2);
-    if (std::string p = reloads(churned, "after destroying and creating every body"); !p.empty()) return p;
+    if (std::string p = reloads(churned, "after destroying and creating every body"); !p.empty())
+      return p;
 
     step(world, 3);
     if (std::string p = reloads(world, "after steps"); !p.empty()) return p;
@@ -146,7 +150,7 @@ struct FieldRef {
   Tag tag;
   int width;  // 1, 4 or 8 bytes; 0 for a double
   void* value;
-  int list;   // the top-level list it is in (-1: settings and world scalars)
+  int list;  // the top-level list it is in (-1: settings and world scalars)
 };
 
 // Every field and list of one decoded snapshot, by address (valid until a list changes).
@@ -163,7 +167,9 @@ struct Fields {
   template <typename T, typename F>
   void list(std::vector<T>& items, F&& element) {
     listEdits.push_back([&items](std::mt19937_64& random) {
-      auto below = [&](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(random() % n); };
+      auto below = [&](std::size_t n) {
+        return n == 0 ? 0 : static_cast<std::size_t>(random() % n);
+      };
       const auto at = [&](std::size_t i) { return items.begin() + static_cast<std::ptrdiff_t>(i); };
       switch (random() % 4) {
         case 0:
@@ -178,8 +184,7 @@ struct Fields {
         case 2:
           if (items.size() > 1) std::swap(items[below(items.size())], items[below(items.size())]);
           break;
-        default:
-          items.clear();
+        default: items.clear();
       }
     });
     if (depth++ == 0) topList = topLists++;
@@ -209,12 +214,14 @@ public:
         skew = skews[below(6)];
       } else if (roll < 19 && !f.strings.empty()) {
         std::string& name = *f.strings[below(f.strings.size())];
-        name = below(2) == 0 ? std::string(below(300), static_cast<char>(below(256))) : std::string();
+        name =
+            below(2) == 0 ? std::string(below(300), static_cast<char>(below(256))) : std::string();
       } else {
         // Weighted by meaning and by where a field is, not by how many fields of each kind
         // there are: the two owners of a pending manifold are as likely a target as a body's
         // twenty doubles.
-        const Tag tags[] = {Tag::Real, Tag::Index, Tag::Owner, Tag::Generation, Tag::Flag, Tag::Word};
+        const Tag tags[] = {Tag::Real,       Tag::Index, Tag::Owner,
+                            Tag::Generation, Tag::Flag,  Tag::Word};
         const Tag tag = tags[below(6)];
         std::vector<const FieldRef*> matching;
         std::vector<int> lists;
@@ -301,7 +308,9 @@ private:
       return;
     }
     switch (r.tag) {
-      case Tag::Real: write(r, std::bit_cast<std::uint64_t>(real(std::bit_cast<double>(current)))); break;
+      case Tag::Real:
+        write(r, std::bit_cast<std::uint64_t>(real(std::bit_cast<double>(current))));
+        break;
       case Tag::Index: write(r, index(static_cast<std::uint32_t>(current), slots)); break;
       case Tag::Generation: write(r, generation(static_cast<std::uint32_t>(current))); break;
       case Tag::Owner: {
@@ -310,7 +319,8 @@ private:
         const auto slot = below(3) == 0   ? model::ownerIndex(current)
                           : below(2) == 0 ? far[below(4)]
                                           : index(model::ownerIndex(current), slots);
-        const auto gen = below(2) == 0 ? static_cast<std::uint32_t>(current) : generation(static_cast<std::uint32_t>(current));
+        const auto gen = below(2) == 0 ? static_cast<std::uint32_t>(current)
+                                       : generation(static_cast<std::uint32_t>(current));
         write(r, model::owner(slot, gen));
         break;
       }
@@ -320,7 +330,8 @@ private:
         break;
       }
       case Tag::Word: {
-        const std::uint64_t choices[] = {0, 1, current - 1, current + 1, ~std::uint64_t{0}, kMax32, 1000, random_()};
+        const std::uint64_t choices[] = {0,      1,    current - 1, current + 1, ~std::uint64_t{0},
+                                         kMax32, 1000, random_()};
         write(r, choices[below(std::size(choices))]);
         break;
       }
@@ -373,7 +384,8 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
 
 // Refused: tumble::Error and the target unchanged. Accepted: the bytes come back from a save as
 // they went in, and the world survives exercise().
-std::string checkInput(const Bytes& input, World& target, const Bytes& targetState, bool& accepted) {
+std::string checkInput(const Bytes& input, World& target, const Bytes& targetState,
+                       bool& accepted) {
   accepted = false;
   const std::vector<double> before = fingerprint(target);
   try {
@@ -395,8 +407,9 @@ std::string checkInput(const Bytes& input, World& target, const Bytes& targetSta
   if (const Bytes back = saveSnapshot(target); back != input) {
     std::size_t at = model::kHeader;
     while (at < back.size() && at < input.size() && back[at] == input[at]) ++at;
-    return "an accepted snapshot does not save back to the same bytes (from byte " + std::to_string(at) + " of " +
-           std::to_string(input.size()) + ", saved " + std::to_string(back.size()) + ", " + fieldAt(input, at) + ")";
+    return "an accepted snapshot does not save back to the same bytes (from byte " +
+           std::to_string(at) + " of " + std::to_string(input.size()) + ", saved " +
+           std::to_string(back.size()) + ", " + fieldAt(input, at) + ")";
   }
   return exercise(target, model::decode(input));
 }

@@ -89,7 +89,8 @@ struct Snapshot {
   std::array<std::uint32_t, 3> splittingAxes{};
   std::uint8_t contactSolver = 0;
   std::uint32_t iterations = 0, relaxIterations = 0;
-  std::array<double, 6> contactReals{};  // hertz, damping ratio, max push, baumgarte, slop, restitution threshold
+  // hertz, damping ratio, max push, baumgarte, slop, restitution threshold
+  std::array<double, 6> contactReals{};
   std::uint8_t sleeping = 0;
   std::array<double, 3> sleepReals{};  // linear speed, angular speed, time
   // world
@@ -145,8 +146,8 @@ void visitBody(V& v, Body& b) {
   reals(v, b.inertia);
   reals(v, b.force);
   reals(v, b.torque);
-  for (double* x : {&b.linearDamping, &b.angularDamping, &b.gravityScale, &b.friction, &b.restitution,
-                    &b.rollingResistance, &b.spinningFriction}) {
+  for (double* x : {&b.linearDamping, &b.angularDamping, &b.gravityScale, &b.friction,
+                    &b.restitution, &b.rollingResistance, &b.spinningFriction}) {
     v.f64(*x, Tag::Real);
   }
   v.u8(b.asleep, Tag::Flag);
@@ -228,7 +229,8 @@ constexpr std::size_t kHeader = 28;
 // FNV-1a 64 as published (offset basis 14695981039346656037, prime 1099511628211).
 inline std::uint64_t fnv1a(const std::byte* data, std::size_t size) {
   std::uint64_t hash = 14695981039346656037ull;
-  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ std::to_integer<std::uint64_t>(data[i])) * 1099511628211ull;
+  for (std::size_t i = 0; i < size; ++i)
+    hash = (hash ^ std::to_integer<std::uint64_t>(data[i])) * 1099511628211ull;
   return hash;
 }
 
@@ -256,7 +258,8 @@ public:
 
 private:
   std::uint64_t little(int count) {
-    if (pos_ + static_cast<std::size_t>(count) > bytes_.size()) throw std::runtime_error("model: truncated");
+    if (pos_ + static_cast<std::size_t>(count) > bytes_.size())
+      throw std::runtime_error("model: truncated");
     std::uint64_t v = 0;
     for (int i = 0; i < count; ++i) v |= std::to_integer<std::uint64_t>(bytes_[pos_++]) << (8 * i);
     return v;
@@ -267,7 +270,8 @@ private:
 
 class Writer {
 public:
-  /// The `skewed`-th list written (counting from 0, in file order) gets a count `skew` off its length.
+  /// The `skewed`-th list written (counting from 0, in file order) gets a count `skew` off its
+  /// length.
   explicit Writer(int skewed = -1, int skew = 0) : skewed_(skewed), skew_(skew) {}
   void u8(std::uint8_t x, Tag) { little(x, 1); }
   void u32(std::uint32_t x, Tag) { little(x, 4); }
@@ -279,7 +283,8 @@ public:
   }
   template <typename T, typename F>
   void list(std::vector<T>& items, F&& element) {
-    const std::int64_t count = static_cast<std::int64_t>(items.size()) + (lists_++ == skewed_ ? skew_ : 0);
+    const std::int64_t count =
+        static_cast<std::int64_t>(items.size()) + (lists_++ == skewed_ ? skew_ : 0);
     little(static_cast<std::uint64_t>(count), 4);
     for (T& item : items) element(item);
   }
@@ -324,6 +329,8 @@ inline Bytes encode(Snapshot s, int skewed = -1, int skew = 0) {
 inline std::uint64_t owner(std::uint32_t index, std::uint32_t generation) {
   return (std::uint64_t{index} << 32) | generation;
 }
-inline std::uint32_t ownerIndex(std::uint64_t owner) { return static_cast<std::uint32_t>(owner >> 32); }
+inline std::uint32_t ownerIndex(std::uint64_t owner) {
+  return static_cast<std::uint32_t>(owner >> 32);
+}
 
 }  // namespace tumble::testing::model

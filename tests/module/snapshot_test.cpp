@@ -53,9 +53,11 @@ std::vector<std::uint64_t> contactState(const World& world) {
     }
   }
   const collision::CollisionWorld& c = world.collisionWorld();
-  for (const auto* list : {&c.candidatePairs(), &c.beginEvents(), &c.persistEvents(), &c.endEvents()}) {
+  for (const auto* list :
+       {&c.candidatePairs(), &c.beginEvents(), &c.persistEvents(), &c.endEvents()}) {
     out.push_back(list->size());
-    for (const collision::ContactPair& p : *list) out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
+    for (const collision::ContactPair& p : *list)
+      out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
   }
   real(c.settings().speculativeMargin);
   return out;
@@ -127,7 +129,8 @@ TEST_P(ModuleSnapshot, RestoredRunContinuesBitIdentically) {
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, ModuleSnapshot,
                          ::testing::Values(SceneRun{"tutorial", 60, 60}, SceneRun{"pile", 30, 15},
                                            SceneRun{"pyramid", 60, 40}, SceneRun{"cradle", 50, 60},
-                                           SceneRun{"dzhanibekov", 60, 60}, SceneRun{"bounce", 40, 60},
+                                           SceneRun{"dzhanibekov", 60, 60},
+                                           SceneRun{"bounce", 40, 60},
                                            SceneRun{"cone_roll", 60, 40}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
@@ -161,17 +164,20 @@ TEST(ModuleSnapshot, WarmStartImpulsesAndAgesAreRestored) {
   ASSERT_FALSE(world->contacts().empty());
   bool warm = false;
   for (const collision::Manifold& m : restored.contacts()) {
-    for (const collision::ContactPoint& p : m.contacts()) warm = warm || (p.normalImpulse > 0.0 && p.age > 0);
+    for (const collision::ContactPoint& p : m.contacts())
+      warm = warm || (p.normalImpulse > 0.0 && p.age > 0);
   }
   EXPECT_TRUE(warm) << "the resting box's points should carry impulses from earlier steps";
   EXPECT_TRUE(sameWorld(restored, *world));
   EXPECT_EQ(restored.solvedContactPoints(), world->solvedContactPoints());
-  for (auto kind : {World::ContactEventKind::Begin, World::ContactEventKind::Persist, World::ContactEventKind::End}) {
+  for (auto kind : {World::ContactEventKind::Begin, World::ContactEventKind::Persist,
+                    World::ContactEventKind::End}) {
     const auto a = restored.contactEvents(kind), b = world->contactEvents(kind);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].a, b[i].a);
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i].normalForce), std::bit_cast<std::uint64_t>(b[i].normalForce));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i].normalForce),
+                std::bit_cast<std::uint64_t>(b[i].normalForce));
     }
   }
 }
@@ -231,7 +237,8 @@ TEST(ModuleSnapshot, EverySolverVariantContinuesBitIdentically) {
       restoreSnapshot(restored, saveSnapshot(*world));
       run(*world, 1.0 / 60.0, 25);
       run(restored, 1.0 / 60.0, 25);
-      EXPECT_TRUE(sameWorld(restored, *world)) << solverName(variant) << ", " << iterations << " iterations";
+      EXPECT_TRUE(sameWorld(restored, *world))
+          << solverName(variant) << ", " << iterations << " iterations";
     }
   }
 }
@@ -276,7 +283,8 @@ TEST(ModuleSnapshot, FileRoundTripAndUnreadablePath) {
   std::unique_ptr<World> world = smallWorld();
   run(*world, 1.0 / 60.0, 20);
   const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("tumble_snapshot_test_" + std::to_string(::getpid()) + ".snap");
+      std::filesystem::temp_directory_path() /
+      ("tumble_snapshot_test_" + std::to_string(::getpid()) + ".snap");
   saveSnapshot(*world, file);
   World restored;
   restoreSnapshot(restored, file);
@@ -298,7 +306,8 @@ TEST(ModuleSnapshot, FileRoundTripAndUnreadablePath) {
 // copy, so that a snapshot edited here passes the checksum and reaches the field checks.
 std::uint64_t fnv1a(const std::byte* data, std::size_t size) {
   std::uint64_t hash = 14695981039346656037ull;
-  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ std::to_integer<std::uint64_t>(data[i])) * 1099511628211ull;
+  for (std::size_t i = 0; i < size; ++i)
+    hash = (hash ^ std::to_integer<std::uint64_t>(data[i])) * 1099511628211ull;
   return hash;
 }
 
@@ -356,7 +365,8 @@ TEST(ModuleSnapshot, EveryTruncationIsRejected) {
   EXPECT_TRUE(target.unchanged(before));
   Bytes longer = snapshot;
   longer.push_back(std::byte{0});
-  EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, longer); }, {"unexpected bytes"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { restoreSnapshot(*target.world, longer); }, {"unexpected bytes"}));
   EXPECT_TRUE(target.unchanged(before));
 }
 
@@ -367,7 +377,10 @@ TEST(ModuleSnapshot, EveryFlippedByteIsRejected) {
   for (std::size_t i = 0; i < snapshot.size(); ++i) {
     Bytes corrupt = snapshot;
     corrupt[i] ^= std::byte{0xFF};
-    const char* expected = i < 8 ? "bad magic" : i < 12 ? "unsupported version" : i < 20 ? "payload" : "checksum mismatch";
+    const char* expected = i < 8    ? "bad magic"
+                           : i < 12 ? "unsupported version"
+                           : i < 20 ? "payload"
+                                    : "checksum mismatch";
     ASSERT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, corrupt); }, {expected}))
         << "byte " << i;
   }
@@ -380,7 +393,8 @@ TEST(ModuleSnapshot, WrongMagicAndVersionAreNamed) {
   const Bytes before = saveSnapshot(*target.world);
   Bytes scene(snapshot);
   std::memcpy(scene.data(), "{\"format", 8);
-  EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, scene); }, {"bad magic", "TUMBSNAP"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, scene); },
+                                    {"bad magic", "TUMBSNAP"}));
   Bytes future(snapshot);
   future[8] = std::byte{3};
   EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, future); },
@@ -394,15 +408,18 @@ TEST(ModuleSnapshot, FieldsOutOfRangeAreNamedAndChangeNothing) {
   Target target;
   const Bytes before = saveSnapshot(*target.world);
   auto rejects = [&](const Bytes& bytes, std::initializer_list<std::string> fragments) {
-    const auto result = throwsErrorMentioning([&] { restoreSnapshot(*target.world, bytes); }, fragments);
+    const auto result =
+        throwsErrorMentioning([&] { restoreSnapshot(*target.world, bytes); }, fragments);
     return result ? target.unchanged(before) : result;
   };
   // Each value replaced belongs to one field only (the margin and the match distance share 0.02
   // m; the margin is checked first): the box (slot 1) weighs 2.5 kg and is 0.75 m long, the ball
   // (slot 2) has restitution 0.6.
   EXPECT_TRUE(rejects(withDouble(snapshot, 2.5, -1.0), {"body 1", "mass_properties.mass = -1"}));
-  EXPECT_TRUE(rejects(withDouble(snapshot, 0.375, -0.375), {"body 1", "shape.box.half_extents[0] = -0.375"}));
-  EXPECT_TRUE(rejects(withDouble(snapshot, 0.25, std::nan("")), {"body 1", "half_extents[2] = nan"}));
+  EXPECT_TRUE(rejects(withDouble(snapshot, 0.375, -0.375),
+                      {"body 1", "shape.box.half_extents[0] = -0.375"}));
+  EXPECT_TRUE(
+      rejects(withDouble(snapshot, 0.25, std::nan("")), {"body 1", "half_extents[2] = nan"}));
   EXPECT_TRUE(rejects(withDouble(snapshot, 0.6, 2.0), {"body 2", "restitution = 2"}));
   EXPECT_TRUE(rejects(withDouble(snapshot, -9.81, INFINITY), {"settings", "gravity"}));
   EXPECT_TRUE(rejects(withDouble(snapshot, 0.02, -0.02), {"settings.speculative_margin = -0.02"}));
@@ -430,7 +447,8 @@ TEST(ModuleRefusedStep, LeavesContactsAndLaterStepsAsIfNeverCalled) {
   const Bytes stateBefore = saveSnapshot(*refused);
   const Vec3 velocity = refused->body(rocket).linearVelocity();
   refused->setLinearVelocity(rocket, Vec3(1e300, 0.0, 0.0));
-  EXPECT_TRUE(throwsErrorMentioning([&] { refused->step(dt); }, {"step: body", "the world was left as it was"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { refused->step(dt); },
+                                    {"step: body", "the world was left as it was"}));
   refused->setLinearVelocity(rocket, velocity);
   EXPECT_TRUE(bitIdentical(contactState(*refused), contactsBefore));
   EXPECT_EQ(saveSnapshot(*refused), stateBefore);

@@ -75,10 +75,12 @@ protected:
     targetState = saveSnapshot(*target);
   }
   // Throws tumble::Error mentioning every fragment, and the target is unchanged to the byte.
-  ::testing::AssertionResult refused(const model::Snapshot& edited, std::initializer_list<std::string> fragments) {
+  ::testing::AssertionResult refused(const model::Snapshot& edited,
+                                     std::initializer_list<std::string> fragments) {
     const std::vector<double> before = fingerprint(*target);
     const Bytes bytes = model::encode(edited);
-    if (auto r = throwsErrorMentioning([&] { restoreSnapshot(*target, bytes); }, fragments); !r) return r;
+    if (auto r = throwsErrorMentioning([&] { restoreSnapshot(*target, bytes); }, fragments); !r)
+      return r;
     if (saveSnapshot(*target) != targetState || fingerprint(*target) != before) {
       return ::testing::AssertionFailure() << "the refused snapshot changed the world";
     }
@@ -95,7 +97,8 @@ protected:
 TEST_F(ModuleSnapshotValidation, TheSourceHoldsAPendingManifold) {
   std::size_t at = 0;
   const model::Manifold& m = pendingManifold(decoded, &at);
-  EXPECT_TRUE(model::ownerIndex(m.ownerA) == src.gone.index || model::ownerIndex(m.ownerB) == src.gone.index);
+  EXPECT_TRUE(model::ownerIndex(m.ownerA) == src.gone.index ||
+              model::ownerIndex(m.ownerB) == src.gone.index);
   EXPECT_EQ(model::encode(decoded), original);
   // As saved, it restores, and destroying the floor (which wakes what shared a manifold with it)
   // works on the restored world.
@@ -113,8 +116,10 @@ TEST_F(ModuleSnapshotValidation, AManifoldOwnerOutOfRangeIsRefused) {
   model::Manifold& m = pendingManifold(decoded, &at);
   const bool goneIsA = model::ownerIndex(m.ownerA) == src.gone.index;
   (goneIsA ? m.ownerA : m.ownerB) = model::owner(1000, 1);
-  const std::string field = "contacts.manifolds[" + std::to_string(at) + "]." + (goneIsA ? "owner_a" : "owner_b");
-  EXPECT_TRUE(refused(decoded, {"snapshot", field, "index 1000", "names no body this world issued"}));
+  const std::string field =
+      "contacts.manifolds[" + std::to_string(at) + "]." + (goneIsA ? "owner_a" : "owner_b");
+  EXPECT_TRUE(
+      refused(decoded, {"snapshot", field, "index 1000", "names no body this world issued"}));
 }
 
 TEST_F(ModuleSnapshotValidation, ManifoldOwnersMustNameBodiesTheWorldIssued) {
@@ -126,15 +131,21 @@ TEST_F(ModuleSnapshotValidation, ManifoldOwnersMustNameBodiesTheWorldIssued) {
     return s;
   };
   // A generation the slot never reached, and generation 0, which is never issued.
-  EXPECT_TRUE(refused(edited([&](auto&, auto&, std::uint64_t& o) { o = model::owner(src.gone.index, 3); }),
-                      {"generation 3", "names no body this world issued"}));
-  EXPECT_TRUE(refused(edited([&](auto&, auto&, std::uint64_t& o) { o = model::owner(src.gone.index, 0); }),
-                      {"generation 0", "names no body this world issued"}));
+  EXPECT_TRUE(
+      refused(edited([&](auto&, auto&, std::uint64_t& o) { o = model::owner(src.gone.index, 3); }),
+              {"generation 3", "names no body this world issued"}));
+  EXPECT_TRUE(
+      refused(edited([&](auto&, auto&, std::uint64_t& o) { o = model::owner(src.gone.index, 0); }),
+              {"generation 0", "names no body this world issued"}));
   // The live body now in that slot: but its collider is not the one the manifold names.
-  EXPECT_TRUE(refused(edited([&](auto&, auto&, std::uint64_t& o) { o = model::owner(src.reused.index, 2); }),
+  EXPECT_TRUE(refused(edited([&](auto&, auto&, std::uint64_t& o) {
+                        o = model::owner(src.reused.index, 2);
+                      }),
                       {"a live body, but collider", "is gone"}));
   // Both sides the same body.
-  EXPECT_TRUE(refused(edited([&](auto&, model::Manifold& m, std::uint64_t& o) { o = o == m.ownerA ? m.ownerB : m.ownerA; }),
+  EXPECT_TRUE(refused(edited([&](auto&, model::Manifold& m, std::uint64_t& o) {
+                        o = o == m.ownerA ? m.ownerB : m.ownerA;
+                      }),
                       {"a body never touches itself"}));
 }
 
@@ -177,18 +188,22 @@ TEST_F(ModuleSnapshotValidation, TheLargestGenerationRetiresItsSlot) {
   model::Snapshot last = decoded;
   last.slots[src.resting.index].generation = kMax32;
   for (model::Collider& c : last.colliders) {
-    if (c.owner == model::owner(src.resting.index, src.resting.generation)) c.owner = model::owner(src.resting.index, kMax32);
+    if (c.owner == model::owner(src.resting.index, src.resting.generation))
+      c.owner = model::owner(src.resting.index, kMax32);
   }
-  for (std::vector<model::Pair>* list : {&last.candidates, &last.beginEvents, &last.persistEvents, &last.endEvents}) {
+  for (std::vector<model::Pair>* list :
+       {&last.candidates, &last.beginEvents, &last.persistEvents, &last.endEvents}) {
     for (model::Pair& p : *list) {
       for (std::uint64_t* o : {&p.ownerA, &p.ownerB}) {
-        if (*o == model::owner(src.resting.index, src.resting.generation)) *o = model::owner(src.resting.index, kMax32);
+        if (*o == model::owner(src.resting.index, src.resting.generation))
+          *o = model::owner(src.resting.index, kMax32);
       }
     }
   }
   for (model::Manifold& m : last.manifolds) {
     for (std::uint64_t* o : {&m.ownerA, &m.ownerB}) {
-      if (*o == model::owner(src.resting.index, src.resting.generation)) *o = model::owner(src.resting.index, kMax32);
+      if (*o == model::owner(src.resting.index, src.resting.generation))
+        *o = model::owner(src.resting.index, kMax32);
     }
   }
   World world;

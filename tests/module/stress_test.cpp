@@ -52,7 +52,9 @@ public:
   int created() const { return created_; }
 
 private:
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random_);
+  }
   double logUniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
   bool chance(double p) { return std::bernoulli_distribution(p)(random_); }
   Vec3 vec(double scale) { return Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) * scale; }
@@ -79,7 +81,9 @@ private:
   collision::Shape randomShape() {
     switch (std::uniform_int_distribution<int>(0, 2)(random_)) {
       case 0: return collision::Sphere{logUniform(0.05, 0.8)};
-      case 1: return collision::Box{Vec3(logUniform(0.05, 0.8), logUniform(0.05, 0.8), logUniform(0.05, 0.8))};
+      case 1:
+        return collision::Box{
+            Vec3(logUniform(0.05, 0.8), logUniform(0.05, 0.8), logUniform(0.05, 0.8))};
       default: return collision::Cone{logUniform(0.05, 0.8), logUniform(0.1, 1.6)};
     }
   }
@@ -89,7 +93,9 @@ private:
     def.name = "random" + std::to_string(created_);
     def.shape = randomShape();
     const double roll = uniform(0, 1);
-    def.type = roll < 0.85 ? BodyType::Dynamic : roll < 0.95 ? BodyType::Kinematic : BodyType::Static;
+    def.type = roll < 0.85   ? BodyType::Dynamic
+               : roll < 0.95 ? BodyType::Kinematic
+                             : BodyType::Static;
     if (def.type == BodyType::Dynamic) {
       if (chance(0.5)) def.mass = logUniform(0.05, 200.0);
       else def.density = logUniform(50.0, 20000.0);
@@ -142,7 +148,9 @@ private:
       case 3: world_.applyLinearImpulse(id, vec(2.0 * mass)); break;
       case 4: world_.applyAngularImpulse(id, vec(2.0 * inertia.maxCoeff())); break;
       case 5: world_.setLinearVelocity(id, vec(4.0)); break;
-      default: world_.setPose(id, {Vec3(uniform(-6, 6), uniform(0.5, 6.0), uniform(-6, 6)), rotation()}); break;
+      default:
+        world_.setPose(id, {Vec3(uniform(-6, 6), uniform(0.5, 6.0), uniform(-6, 6)), rotation()});
+        break;
     }
   }
 
@@ -167,9 +175,13 @@ private:
     try {
       switch (kind) {
         case 0: world_.addForce(any ? id : floor_, Vec3(kNaN, 0, 0)); break;
-        case 1: world_.addForceAtPosition(any ? id : floor_, Vec3(0, 1, 0), Vec3(0, kInf, 0)); break;
+        case 1:
+          world_.addForceAtPosition(any ? id : floor_, Vec3(0, 1, 0), Vec3(0, kInf, 0));
+          break;
         case 2: world_.addTorque(any ? id : floor_, Vec3(0, 0, -kInf)); break;
-        case 3: world_.applyImpulseAtPosition(any ? id : floor_, Vec3(kNaN, kNaN, kNaN), Vec3::Zero()); break;
+        case 3:
+          world_.applyImpulseAtPosition(any ? id : floor_, Vec3(kNaN, kNaN, kNaN), Vec3::Zero());
+          break;
         case 4: world_.addForce(stale, Vec3(0, 1, 0)); break;
         case 5: world_.destroyBody(stale); break;
         case 6: world_.body(BodyId{12345, 1}); break;
@@ -199,7 +211,8 @@ private:
         }
         case 15: {
           WorldSettings s = world_.settings();
-          if (chance(0.5)) s.substeps = 0; else s.gravity = Vec3(0, kNaN, 0);
+          if (chance(0.5)) s.substeps = 0;
+          else s.gravity = Vec3(0, kNaN, 0);
           world_.setSettings(s);
           break;
         }
@@ -278,9 +291,10 @@ TEST(ModuleStress, RandomUseAndBadCallsLeaveAFiniteWorld) {
   EXPECT_GT(stress.created(), 100);
   EXPECT_GT(stress.clicks(), 100);
   EXPECT_GT(stress.rejectedCalls(), 1000);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("stress: %d steps, %d bodies created, %d clicks, %d bad calls refused, %.1f s\n", kSteps,
-              stress.created(), stress.clicks(), stress.rejectedCalls(), seconds);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("stress: %d steps, %d bodies created, %d clicks, %d bad calls refused, %.1f s\n",
+              kSteps, stress.created(), stress.clicks(), stress.rejectedCalls(), seconds);
 }
 
 }  // namespace

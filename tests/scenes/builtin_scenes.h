@@ -1,6 +1,7 @@
 #pragma once
 // The built-in scenes, as the tests reach them: the catalogue's names, and each one's file in
-// demos/scenes (the catalogue written out, held to it by SceneCatalog.FilesAreTheCatalogueExported).
+// demos/scenes (the catalogue written out, held to it by
+// SceneCatalog.FilesAreTheCatalogueExported).
 
 #include <filesystem>
 #include <string>

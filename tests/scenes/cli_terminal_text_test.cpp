@@ -41,16 +41,22 @@ TEST(CliTerminalText, EscapesBackslashSoThatEscapesAreUnambiguous) {
 }
 
 TEST(CliTerminalText, SpellsOutC1ControlsAndBidirectionalOverrides) {
-  EXPECT_EQ(printable("csi\xc2\x9b" "2J"), "csi\\u009b2J");    // U+009B, CSI
-  EXPECT_EQ(printable("abc\xe2\x80\xae" "fed"), "abc\\u202efed");  // U+202E, right-to-left override
+  EXPECT_EQ(printable("csi\xc2\x9b"
+                      "2J"),
+            "csi\\u009b2J");  // U+009B, CSI
+  EXPECT_EQ(printable("abc\xe2\x80\xae"
+                      "fed"),
+            "abc\\u202efed");  // U+202E, right-to-left override
   EXPECT_EQ(printable("\xe2\x81\xa6x\xe2\x81\xa9"), "\\u2066x\\u2069");  // isolates
 }
 
 TEST(CliTerminalText, SpellsOutBytesThatAreNotUtf8) {
-  EXPECT_EQ(printable("raw\x9b" "2J"), "raw\\x9b2J");           // a lone 8-bit CSI
-  EXPECT_EQ(printable("\xc3"), "\\xc3");                        // cut short
-  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");               // overlong '/'
-  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");      // a surrogate
+  EXPECT_EQ(printable("raw\x9b"
+                      "2J"),
+            "raw\\x9b2J");                                           // a lone 8-bit CSI
+  EXPECT_EQ(printable("\xc3"), "\\xc3");                             // cut short
+  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");                    // overlong '/'
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");           // a surrogate
   EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // beyond U+10FFFF
 }
 

@@ -60,7 +60,8 @@ TEST(SceneBuild, BadSettingsAreReportedAgainstTheWorld) {
   Scene scene = fiveBodies();
   scene.settings.iterations = 0;
   std::unique_ptr<World> world;
-  EXPECT_TRUE(throwsErrorMentioning([&] { world = buildWorld(scene); }, {"world", "iterations = 0"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { world = buildWorld(scene); }, {"world", "iterations = 0"}));
   EXPECT_EQ(world, nullptr);
 }
 

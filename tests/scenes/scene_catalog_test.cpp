@@ -122,9 +122,8 @@ TEST_P(MeteredSceneEntries, MeetsItsMeter) {
   }
   const catalog::Measurement result = meter->result();
   EXPECT_TRUE(std::isfinite(result.error));
-  EXPECT_LE(result.error, entry.tolerance)
-      << entry.name << ": " << result.errorName << " [" << result.errorUnit << "] against "
-      << entry.answer;
+  EXPECT_LE(result.error, entry.tolerance) << entry.name << ": " << result.errorName << " ["
+                                           << result.errorUnit << "] against " << entry.answer;
 }
 
 // What peers are given: the same bodies, with the mass properties Tumble derives.
@@ -150,7 +149,8 @@ TEST_P(SceneEntries, EngineNeutralScenesBecomeSpecsOfTheSameBodies) {
 INSTANTIATE_TEST_SUITE_P(SceneCatalog, SceneEntries,
                          ::testing::ValuesIn(testing::builtinSceneNames()),
                          [](const auto& info) { return info.param; });
-INSTANTIATE_TEST_SUITE_P(SceneCatalog, MeteredSceneEntries, ::testing::ValuesIn(meteredSceneNames()),
+INSTANTIATE_TEST_SUITE_P(SceneCatalog, MeteredSceneEntries,
+                         ::testing::ValuesIn(meteredSceneNames()),
                          [](const auto& info) { return info.param; });
 
 TEST(SceneCatalog, TheTutorialSceneIsTumbleOnly) {

@@ -41,8 +41,8 @@ std::filesystem::path tempFile(const std::string& name) {
 // in front of the command, for environment variables or a shell's `exec`.
 Result runCli(const std::string& arguments, const std::string& prefix = "") {
   const std::filesystem::path out = tempFile("stdout.txt"), err = tempFile("stderr.txt");
-  const std::string command = prefix + " '" + TUMBLE_CLI + "' " + arguments + " >'" +
-                              out.string() + "' 2>'" + err.string() + "'";
+  const std::string command = prefix + " '" + TUMBLE_CLI + "' " + arguments + " >'" + out.string() +
+                              "' 2>'" + err.string() + "'";
   const int raw = std::system(command.c_str());
   Result result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(out), readFile(err)};
   std::filesystem::remove(out);
@@ -77,7 +77,8 @@ std::vector<double> stateOf(const Body& b) {
   const Quat& q = b.orientation();
   const Vec3& v = b.linearVelocity();
   const Vec3& w = b.angularVelocity();
-  return {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
+  return {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(),
+          v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
 }
 
 class SceneCliCsv : public ::testing::TestWithParam<const char*> {};
@@ -142,7 +143,8 @@ TEST(SceneCli, OverridesReachTheWorld) {
 }
 
 TEST(SceneCli, RunsAPathToAnyJsonFile) {
-  const Result result = runCli("run '" + testing::builtinSceneFile("bounce").string() + "' --steps 3");
+  const Result result =
+      runCli("run '" + testing::builtinSceneFile("bounce").string() + "' --steps 3");
   EXPECT_EQ(result.status, 0) << result.err;
   EXPECT_NE(result.out.find("scene bounce"), std::string::npos);
 }
@@ -179,10 +181,12 @@ TEST(SceneCli, SettingsPrintsTheFieldTable) {
 TEST(SceneCli, EveryWorldSettingHasAFlag) {
   const Result help = runCli("run --help");
   EXPECT_EQ(help.status, 0) << help.err;
-  for (const char* flag : {"--contact-hertz X", "--splitting-axes A,B,C", "--gravity X,Y,Z", "--sleeping BOOL"}) {
+  for (const char* flag :
+       {"--contact-hertz X", "--splitting-axes A,B,C", "--gravity X,Y,Z", "--sleeping BOOL"}) {
     EXPECT_NE(help.out.find(flag), std::string::npos) << flag << "\n" << help.out;
   }
-  const Result run = runCli("run tower --steps 3 --solver sequential_impulse --baumgarte 0.3 --gravity 0,-1.62,0");
+  const Result run =
+      runCli("run tower --steps 3 --solver sequential_impulse --baumgarte 0.3 --gravity 0,-1.62,0");
   EXPECT_EQ(run.status, 0) << run.err;
   const Result bad = runCli("run tower --baumgarte 2");
   EXPECT_EQ(bad.status, 2);
@@ -199,7 +203,8 @@ TEST(SceneCli, WithoutAScenePrintsUsage) {
 
 TEST(SceneCli, BadArgumentsExitWithStatus2) {
   const std::filesystem::path bad = tempFile("bad_scene.json");
-  std::ofstream(bad) << R"({"format": "tumble-scene/1", "bodies": [{"shape": {"box": {"size": [1, 0, 1]}}}]})";
+  std::ofstream(bad)
+      << R"({"format": "tumble-scene/1", "bodies": [{"shape": {"box": {"size": [1, 0, 1]}}}]})";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"run no_such_scene", "no built-in scene"},
       {"run tower --steps -1", "--steps = -1"},
@@ -259,7 +264,8 @@ TEST(SceneCli, StepLimitNamesOnlyTheOptionsGiven) {
       "bodies": [{"shape": {"sphere": {"radius": 1}}}]})";
   const Result fromFile = runCli("run '" + scene.string() + "'");
   EXPECT_EQ(fromFile.status, 2);
-  EXPECT_NE(fromFile.err.find("scene duration = 1e+09 s, dt = 0.001 s: together that is 1e+12 steps"),
+  EXPECT_NE(fromFile.err.find(
+                "scene duration = 1e+09 s, dt = 0.001 s: together that is 1e+12 steps"),
             std::string::npos)
       << fromFile.err;
   EXPECT_EQ(fromFile.err.find("--seconds"), std::string::npos) << fromFile.err;
@@ -291,13 +297,14 @@ TEST_F(SceneCliFiles, RefusesAnOutputThatIsTheSceneFile) {
   std::filesystem::create_symlink(scene_, dir_ / "link.json");
   std::filesystem::create_hard_link(scene_, dir_ / "hard.json");
   std::filesystem::create_directories(dir_ / "sub");
-  const std::vector<std::string> aliases = {
-      scene_.string(), (dir_ / "." / "bounce.json").string(),
-      (dir_ / "sub" / ".." / "bounce.json").string(), (dir_ / "link.json").string(),
-      (dir_ / "hard.json").string()};
+  const std::vector<std::string> aliases = {scene_.string(), (dir_ / "." / "bounce.json").string(),
+                                            (dir_ / "sub" / ".." / "bounce.json").string(),
+                                            (dir_ / "link.json").string(),
+                                            (dir_ / "hard.json").string()};
   for (const std::string& alias : aliases) {
     for (const char* flag : {"--csv", "--png"}) {
-      const Result result = runCli("run " + quoted(scene_) + " --steps 2 " + flag + " '" + alias + "'");
+      const Result result =
+          runCli("run " + quoted(scene_) + " --steps 2 " + flag + " '" + alias + "'");
       EXPECT_EQ(result.status, 2) << flag << " " << alias << "\n" << result.err;
       EXPECT_NE(result.err.find(std::string(flag) + " = " + alias + ": is the scene file"),
                 std::string::npos)
@@ -307,12 +314,13 @@ TEST_F(SceneCliFiles, RefusesAnOutputThatIsTheSceneFile) {
     }
   }
   // Relative to the working directory, and given as a built-in scene's name.
-  const Result relative = runCli("run bounce.json --csv ./bounce.json", "cd " + quoted(dir_) + " &&");
+  const Result relative =
+      runCli("run bounce.json --csv ./bounce.json", "cd " + quoted(dir_) + " &&");
   EXPECT_EQ(relative.status, 2) << relative.err;
   EXPECT_NE(relative.err.find("--csv = ./bounce.json: is the scene file"), std::string::npos)
       << relative.err;
-  const Result builtin = runCli("run bounce --csv " + quoted(dir_ / "link.json"),
-                                "TUMBLE_SCENES_DIR=" + quoted(dir_));
+  const Result builtin =
+      runCli("run bounce --csv " + quoted(dir_ / "link.json"), "TUMBLE_SCENES_DIR=" + quoted(dir_));
   EXPECT_EQ(builtin.status, 2) << builtin.err;
   EXPECT_NE(builtin.err.find("is the scene file"), std::string::npos) << builtin.err;
   EXPECT_EQ(readFile(scene_), sceneText_);
@@ -321,8 +329,8 @@ TEST_F(SceneCliFiles, RefusesAnOutputThatIsTheSceneFile) {
 TEST_F(SceneCliFiles, RefusesTwoOutputsAtOnePath) {
   const std::filesystem::path out = dir_ / "out.dat";
   for (const std::string& png : {out.string(), (dir_ / "." / "out.dat").string()}) {
-    const Result result =
-        runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(out) + " --png '" + png + "'");
+    const Result result = runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(out) +
+                                 " --png '" + png + "'");
     EXPECT_EQ(result.status, 2) << result.err;
     EXPECT_NE(result.err.find("--png = " + png + ": the same file as --csv = " + out.string()),
               std::string::npos)
@@ -337,7 +345,8 @@ TEST_F(SceneCliFiles, ChecksEveryOutputBeforeTheRun) {
   std::ofstream(plain) << "keep me";
   std::filesystem::create_symlink(dir_ / "missing" / "x.csv", dir_ / "dangling.csv");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--png " + quoted(dir_ / "no" / "x.png"), "the folder " + (dir_ / "no").string() + " does not exist"},
+      {"--png " + quoted(dir_ / "no" / "x.png"),
+       "the folder " + (dir_ / "no").string() + " does not exist"},
       {"--png " + quoted(dir_), "is a folder"},
       {"--png " + quoted(plain / "x.png"), plain.string() + " is not a folder"},
       {"--png /dev/null", "--png = /dev/null: not a regular file"},
@@ -346,7 +355,8 @@ TEST_F(SceneCliFiles, ChecksEveryOutputBeforeTheRun) {
   };
   for (const auto& [png, fragment] : cases) {
     // The CSV is fine and would be written first: it must not even be created.
-    const Result result = runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(csv) + " " + png);
+    const Result result =
+        runCli("run " + quoted(scene_) + " --steps 2 --csv " + quoted(csv) + " " + png);
     EXPECT_EQ(result.status, 2) << png << "\n" << result.err;
     EXPECT_NE(result.err.find(fragment), std::string::npos)
         << png << ": stderr \"" << result.err << "\" lacks \"" << fragment << "\"";
@@ -366,7 +376,8 @@ TEST_F(SceneCliFiles, RefusesADeviceAsTheCsvFile) {
   ASSERT_TRUE(std::filesystem::is_character_file("/dev/full"));
   const Result result = runCli("run " + quoted(scene_) + " --steps 5 --csv /dev/full");
   EXPECT_EQ(result.status, 2) << result.err;
-  EXPECT_NE(result.err.find("--csv = /dev/full: not a regular file"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("--csv = /dev/full: not a regular file"), std::string::npos)
+      << result.err;
   EXPECT_EQ(result.out, "");
 }
 
@@ -375,8 +386,9 @@ TEST_F(SceneCliFiles, RefusesADeviceAsTheCsvFile) {
 TEST_F(SceneCliFiles, StopsAtTheStepWhoseRowsCouldNotBeWritten) {
   const std::filesystem::path csv = dir_ / "trace.csv";
   constexpr int kSteps = 5000;
-  const Result result = runCli("run tower --steps " + std::to_string(kSteps) + " --csv " + quoted(csv),
-                               "trap '' XFSZ; ulimit -f 40; exec");
+  const Result result =
+      runCli("run tower --steps " + std::to_string(kSteps) + " --csv " + quoted(csv),
+             "trap '' XFSZ; ulimit -f 40; exec");
   ASSERT_EQ(result.status, 1) << result.err;
   EXPECT_EQ(result.out, "") << "the run stopped, so there is no summary";
   const std::string lead = "tumble: --csv = " + csv.string() + ": writing the rows of step ";
@@ -423,7 +435,8 @@ TEST_F(SceneCliFiles, ARunThatOutranTheSpeculativeMarginSaysSo) {
                   "linear_velocity": [500, 0, 0]}]})";
   const Result result = runCli("run " + quoted(scene_) + " --steps 3");
   ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_NE(result.err.find("warning: 3 steps (the first: step 1)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("warning: 3 steps (the first: step 1)"), std::string::npos)
+      << result.err;
   EXPECT_NE(result.err.find("'bullet' at 500 m/s"), std::string::npos) << result.err;
 
   const Result quiet = runCli("run tower --steps 3");
@@ -451,7 +464,8 @@ TEST_F(SceneCliFiles, PrintsNamesAndPathsWithTheirControlCharactersSpelledOut) {
   };
   // A scene file whose path holds an escape sequence, and a bad value to report.
   const std::filesystem::path evil = dir_ / "evil\x1b]0;owned\x07.json";
-  std::ofstream(evil) << R"({"format": "tumble-scene/1", "bodies": [{"shape": {"sphere": {"radius": -1}}}]})";
+  std::ofstream(evil)
+      << R"({"format": "tumble-scene/1", "bodies": [{"shape": {"sphere": {"radius": -1}}}]})";
   const Result result = runCli("run " + quoted(evil));
   EXPECT_EQ(result.status, 2);
   EXPECT_FALSE(holdsRawControl(result.err)) << result.err;
@@ -459,10 +473,11 @@ TEST_F(SceneCliFiles, PrintsNamesAndPathsWithTheirControlCharactersSpelledOut) {
 
   // Names from inside a file: printed spelled out, or refused by the reader with a message that
   // is spelled out too.
-  std::ofstream(scene_) << "{\"format\": \"tumble-scene/1\", \"name\": \"s\\u001b[2J\", "
-                           "\"description\": \"d\\u001b[31m\", \"world\": {\"gravity\": [0, 0, 0]}, "
-                           "\"bodies\": [{\"name\": \"b\\u001b]0;x\\u0007\", "
-                           "\"shape\": {\"sphere\": {\"radius\": 1}}}]}";
+  std::ofstream(scene_)
+      << "{\"format\": \"tumble-scene/1\", \"name\": \"s\\u001b[2J\", "
+         "\"description\": \"d\\u001b[31m\", \"world\": {\"gravity\": [0, 0, 0]}, "
+         "\"bodies\": [{\"name\": \"b\\u001b]0;x\\u0007\", "
+         "\"shape\": {\"sphere\": {\"radius\": 1}}}]}";
   const Result named = runCli("run " + quoted(scene_) + " --steps 1");
   EXPECT_FALSE(holdsRawControl(named.out)) << named.out;
   EXPECT_FALSE(holdsRawControl(named.err)) << named.err;
@@ -500,7 +515,8 @@ TEST_F(SceneCliFiles, ReportsTheEnginesErrorWithTheStepItRefused) {
 
   const Result result = runCli("run " + quoted(scene_) + " --steps 1000");
   EXPECT_EQ(result.status, 1);
-  EXPECT_EQ(result.err, "tumble: comet: step " + std::to_string(refused) + ": " + engineMessage + "\n");
+  EXPECT_EQ(result.err,
+            "tumble: comet: step " + std::to_string(refused) + ": " + engineMessage + "\n");
   EXPECT_EQ(result.out, "");
 }
 

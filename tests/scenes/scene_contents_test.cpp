@@ -132,12 +132,14 @@ TEST(SceneContents, ConesLieOnTheFloorAndRollWithoutSlipping) {
     const auto& shape = std::get<collision::Cone>(cone->shape);
     // In the body frame (origin at the centroid) the apex is 3h/4 up; the base rim h/4 down.
     const Vec3 apex = cone->position + cone->orientation * Vec3(0.0, 0.75 * shape.height, 0.0);
-    const Vec3 rim = cone->position + cone->orientation * Vec3(shape.radius, -0.25 * shape.height, 0.0);
+    const Vec3 rim =
+        cone->position + cone->orientation * Vec3(shape.radius, -0.25 * shape.height, 0.0);
     EXPECT_NEAR(apex.y(), 0.0, 1e-12) << cone->name;
     EXPECT_NEAR(rim.y(), 0.0, 1e-12) << cone->name;
     EXPECT_GT(cone->angularVelocity.norm(), 0.5) << cone->name << " is given a spin";
     for (const Vec3& p : {apex, rim}) {
-      const Vec3 contactVelocity = cone->linearVelocity + cone->angularVelocity.cross(p - cone->position);
+      const Vec3 contactVelocity =
+          cone->linearVelocity + cone->angularVelocity.cross(p - cone->position);
       EXPECT_NEAR(contactVelocity.norm(), 0.0, 1e-12) << cone->name;
     }
   }
@@ -151,7 +153,8 @@ TEST(SceneContents, MassRatioPutsAHundredKilogramsOnOne) {
   EXPECT_EQ(light.mass, 1.0);
   EXPECT_EQ(heavy.mass, 100.0);
   EXPECT_EQ(light.position.y() - halfExtents(light).y(), 0.0);
-  EXPECT_EQ(heavy.position.y() - halfExtents(heavy).y(), light.position.y() + halfExtents(light).y());
+  EXPECT_EQ(heavy.position.y() - halfExtents(heavy).y(),
+            light.position.y() + halfExtents(light).y());
 }
 
 TEST(SceneContents, PileDropsHundredsOfMixedBodiesIntoAFiveWalledBin) {
@@ -182,7 +185,8 @@ TEST(SceneContents, TutorialHasCubesSpheresAndConesWithTheChaptersIntegrator) {
   std::vector<double> cubeSizes;
   int solid = 0, hollow = 0, cones = 0;
   for (const BodyDef* def : dynamicBodies(scene)) {
-    if (const auto* box = std::get_if<collision::Box>(&def->shape)) cubeSizes.push_back(box->halfExtents.x());
+    if (const auto* box = std::get_if<collision::Box>(&def->shape))
+      cubeSizes.push_back(box->halfExtents.x());
     if (std::holds_alternative<collision::Sphere>(def->shape)) {
       (def->massDistribution == MassDistribution::ThinShell ? hollow : solid)++;
     }

@@ -48,7 +48,8 @@ TEST(SceneLimits, TheMostBodiesAFileMayHoldRead) {
   const Scene scene = parseScene(sceneOf(namedSpheres(kMaxSceneBodies)), "many.json");
   ASSERT_EQ(scene.bodies.size(), kMaxSceneBodies);
   EXPECT_EQ(scene.bodies.back().name, "ball-" + std::to_string(kMaxSceneBodies - 1));
-  EXPECT_EQ(scene.bodies.back().position, Vec3(99.0, 33.0, 0.0));  // body 9999 of layers of 300 x 300
+  // body 9999 of layers of 300 x 300
+  EXPECT_EQ(scene.bodies.back().position, Vec3(99.0, 33.0, 0.0));
 }
 
 TEST(SceneLimits, TheMostBodiesPiledOnOneSpotRead) {
@@ -93,8 +94,9 @@ TEST(SceneLimits, OneBodyMoreIsRefusedByName) {
   // Empty bodies, so that only the count can be what is refused: at the limit the first body's
   // missing shape is reported instead.
   const std::string empty = "{}";
-  EXPECT_TRUE(throwsErrorMentioning([&] { parseScene(sceneOf(repeated(empty, kMaxSceneBodies)), "s.json"); },
-                                    {"s.json: bodies[0].shape: missing required key"}));
+  EXPECT_TRUE(throwsErrorMentioning(
+      [&] { parseScene(sceneOf(repeated(empty, kMaxSceneBodies)), "s.json"); },
+      {"s.json: bodies[0].shape: missing required key"}));
   EXPECT_TRUE(throwsErrorMentioning(
       [&] { parseScene(sceneOf(repeated(empty, kMaxSceneBodies + 1)), "s.json"); },
       {"s.json: bodies: more than 10000 bodies (the most a scene file may hold)"}));
@@ -109,8 +111,8 @@ TEST(SceneLimits, ManyEmptyBodiesAreRefusedQuickly) {
 
 TEST(SceneLimits, AnyOtherLongArrayIsReadInLinearTime) {
   // Not the bodies array, so no count applies; only the reader's type check refuses it.
-  const std::string json = R"({"format": "tumble-scene/1", "world": {"gravity": [)" +
-                           repeated("{}", 1'000'000) + "]}}";
+  const std::string json =
+      R"({"format": "tumble-scene/1", "world": {"gravity": [)" + repeated("{}", 1'000'000) + "]}}";
   EXPECT_TRUE(throwsErrorMentioning([&] { parseScene(json, "s.json"); },
                                     {"s.json: world.gravity: expected 3 numbers, got 1000000"}));
 }
@@ -126,21 +128,24 @@ TEST(SceneLimits, TextAtTheSizeLimitReadsAndOneByteMoreIsRefused) {
     FAIL() << "accepted " << padded.size() << " bytes";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.path(), "");
-    EXPECT_STREQ(e.what(),
-                 "big.json: 16777217 bytes, more than the 16777216 bytes (16 MiB) a scene file may have");
+    EXPECT_STREQ(
+        e.what(),
+        "big.json: 16777217 bytes, more than the 16777216 bytes (16 MiB) a scene file may have");
   }
 }
 
 TEST(SceneLimits, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
-  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "scene_too_big.json";
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "scene_too_big.json";
   {
     std::ofstream out(file, std::ios::binary);
     out << sceneOf("");
   }
   // Sparse: a 4 GiB file takes no disk space, and reading it whole would take 4 GiB of memory.
   std::filesystem::resize_file(file, std::uintmax_t{4} << 30);
-  EXPECT_TRUE(throwsErrorMentioning([&] { loadScene(file); },
-                                    {file.string() + ": 4294967296 bytes, more than the 16777216 bytes"}));
+  EXPECT_TRUE(
+      throwsErrorMentioning([&] { loadScene(file); },
+                            {file.string() + ": 4294967296 bytes, more than the 16777216 bytes"}));
   std::filesystem::remove(file);
 }
 
@@ -160,9 +165,8 @@ TEST(SceneLimits, ObjectsWithManyKeysAreReadInLinearTime) {
   EXPECT_TRUE(throwsErrorMentioning(
       [&] { parseScene("{" + keys + R"("format": "tumble-scene/1"})", "s.json"); },
       {"s.json: k0: unknown key"}));
-  EXPECT_TRUE(throwsErrorMentioning(
-      [&] { parseScene("{" + keys + R"("k199999": 1})", "s.json"); },
-      {"s.json: k199999: duplicate key"}));
+  EXPECT_TRUE(throwsErrorMentioning([&] { parseScene("{" + keys + R"("k199999": 1})", "s.json"); },
+                                    {"s.json: k199999: duplicate key"}));
 }
 
 }  // namespace

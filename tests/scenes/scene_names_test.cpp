@@ -28,12 +28,18 @@ struct BadName {
 void PrintTo(const BadName& c, std::ostream* out) { *out << c.label; }
 
 const BadName kBadNames[] = {
-    {"Escape", "\x1b[31mred", R"(name = "\u001B[31mred": must not contain control characters (U+001B at byte offset 0))"},
-    {"Nul", std::string("a\0b", 3), R"(name = "a\u0000b": must not contain control characters (U+0000 at byte offset 1))"},
+    {"Escape", "\x1b[31mred",
+     R"(name = "\u001B[31mred": must not contain control characters (U+001B at byte offset 0))"},
+    {"Nul", std::string("a\0b", 3),
+     R"(name = "a\u0000b": must not contain control characters (U+0000 at byte offset 1))"},
     {"Tab", "a\tb", "(U+0009 at byte offset 1)"},
     {"Delete", "a\x7f", "(U+007F at byte offset 1)"},
-    {"C1Csi", "\xc2\x9b" "2J", R"(name = "\u009B2J": must not contain control characters (U+009B at byte offset 0))"},
-    {"StrayByte", "caf\xe9", R"(name = "caf\xE9": must be valid UTF-8 (byte 0xE9 at byte offset 3 is not))"},
+    {"C1Csi",
+     "\xc2\x9b"
+     "2J",
+     R"(name = "\u009B2J": must not contain control characters (U+009B at byte offset 0))"},
+    {"StrayByte", "caf\xe9",
+     R"(name = "caf\xE9": must be valid UTF-8 (byte 0xE9 at byte offset 3 is not))"},
     {"Truncated", "\xe7\x90", "(byte 0xE7 at byte offset 0 is not)"},
     {"Overlong", "\xc0\xaf", "(byte 0xC0 at byte offset 0 is not)"},
     {"Surrogate", "\xed\xa0\x80", "(byte 0xED at byte offset 0 is not)"},
@@ -84,8 +90,8 @@ INSTANTIATE_TEST_SUITE_P(BadBodyNames, BadBodyNames, ::testing::ValuesIn(kBadNam
 TEST(BodyNames, UnicodeAndTheLongestAreAccepted) {
   World world;
   const std::string longest(256, 'x');
-  for (const std::string& name : {std::string("Kugel \xc3\xa4 \xe7\x90\x83 \xf0\x9f\x8e\xb1"), longest,
-                                  std::string("~ quotes \" and \\ backslashes")}) {
+  for (const std::string& name : {std::string("Kugel \xc3\xa4 \xe7\x90\x83 \xf0\x9f\x8e\xb1"),
+                                  longest, std::string("~ quotes \" and \\ backslashes")}) {
     const BodyId id = world.createBody(ballNamed(name));
     EXPECT_EQ(world.body(id).name(), name);
   }
@@ -117,8 +123,8 @@ TEST(SceneText, ADescriptionMustBeUtf8WithoutControls) {
 TEST(SceneText, ToJsonRefusesMoreBodiesThanAFileMayHold) {
   Scene scene;
   scene.bodies.assign(kMaxSceneBodies + 1, ballNamed(""));
-  EXPECT_TRUE(throwsErrorMentioning([&] { toJson(scene); },
-                                    {"bodies = 10001: a scene file may hold at most 10000 bodies"}));
+  EXPECT_TRUE(throwsErrorMentioning(
+      [&] { toJson(scene); }, {"bodies = 10001: a scene file may hold at most 10000 bodies"}));
 }
 
 TEST(SceneText, UnicodeNamesRoundTrip) {

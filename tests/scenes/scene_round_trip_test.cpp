@@ -153,7 +153,8 @@ INSTANTIATE_TEST_SUITE_P(SceneRoundTrip, SceneRoundTripBuiltin,
                          [](const auto& info) { return info.param; });
 
 TEST(SceneRoundTrip, SaveAndLoadThroughAFile) {
-  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "scene_round_trip.json";
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "scene_round_trip.json";
   const Scene original = everythingScene();
   saveScene(original, file);
   expectSameScene(original, loadScene(file));
@@ -165,7 +166,6 @@ TEST(SceneRoundTrip, RefusesWhatTheFormatCannotSay) {
   scene.bodies[1].mass.reset();
   scene.bodies[1].massProperties = MassProperties{2.0, Vec3(1.0, 1.0, 1.0)};
   EXPECT_TRUE(throwsErrorMentioning([&] { toJson(scene); }, {"bodies[1].mass_properties"}));
-
 }
 
 // Settings a scene writes only when they differ from their defaults come back as well; the
@@ -195,7 +195,8 @@ TEST(SceneRoundTrip, EveryStoredSettingComesBack) {
 }
 
 TEST(SceneRoundTrip, SaveLeavesNoFileWhenTheSceneCannotBeWritten) {
-  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "scene_unsaved.json";
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "scene_unsaved.json";
   std::filesystem::remove(file);
   Scene scene = everythingScene();
   scene.bodies[1].mass.reset();

@@ -49,7 +49,8 @@ inline BodyDef ball(const Vec3& position, double radius = 0.5, double mass = 1.0
 
 /// A named cube of half side 0.25 m (1 kg when dynamic) of any type: the small
 /// worlds the snapshot tests take apart.
-inline BodyDef namedCube(const char* name, const Vec3& position, BodyType type = BodyType::Dynamic) {
+inline BodyDef namedCube(const char* name, const Vec3& position,
+                         BodyType type = BodyType::Dynamic) {
   BodyDef def;
   def.name = name;
   def.type = type;

@@ -75,8 +75,9 @@ inline MomentAccumulator integrateSolidCone(double radius, double height, int n 
       const double s = 0.5 * (rule.nodes[is] + 1.0) * sectionRadius;
       for (int k = 0; k < angles; ++k) {
         const double theta = 2.0 * std::numbers::pi * k / angles;
-        const double dV = (0.5 * height * rule.weights[iy]) * (0.5 * sectionRadius * rule.weights[is]) *
-                          s * (2.0 * std::numbers::pi / angles);
+        const double dV = (0.5 * height * rule.weights[iy]) *
+                          (0.5 * sectionRadius * rule.weights[is]) * s *
+                          (2.0 * std::numbers::pi / angles);
         acc.add(Vec3(s * std::cos(theta), y, s * std::sin(theta)), dV);
       }
     }
@@ -85,8 +86,8 @@ inline MomentAccumulator integrateSolidCone(double radius, double height, int n 
 }
 
 /// A solid box of the given half extents centred at the origin, density 1.
-inline MomentAccumulator integrateSolidBox(const Vec3& halfExtents, const Quat& rotation = Quat::Identity(),
-                                           int n = 4) {
+inline MomentAccumulator integrateSolidBox(const Vec3& halfExtents,
+                                           const Quat& rotation = Quat::Identity(), int n = 4) {
   const QuadratureRule rule = gaussLegendre(n);
   MomentAccumulator acc;
   for (int i = 0; i < n; ++i)

@@ -53,15 +53,26 @@ protected:
 };
 
 TEST_F(BadInput, ShapeSizes) {
-  expectRejected([&] { world.createBody(withShape(collision::Sphere{0.0})); }, {"shape.sphere.radius", "0"});
-  expectRejected([&] { world.createBody(withShape(collision::Sphere{-1.0})); }, {"shape.sphere.radius", "-1"});
-  expectRejected([&] { world.createBody(withShape(collision::Sphere{kNaN})); }, {"shape.sphere.radius", "nan"});
+  expectRejected([&] { world.createBody(withShape(collision::Sphere{0.0})); },
+                 {"shape.sphere.radius", "0"});
+  expectRejected([&] { world.createBody(withShape(collision::Sphere{-1.0})); },
+                 {"shape.sphere.radius", "-1"});
+  expectRejected([&] { world.createBody(withShape(collision::Sphere{kNaN})); },
+                 {"shape.sphere.radius", "nan"});
   expectRejected([&] { world.createBody(withShape(collision::Box{Vec3(1, kInf, 1)})); },
                  {"shape.box.half_extents[1]", "inf"});
   expectRejected([&] { world.createBody(withShape(collision::Box{Vec3(1, 1, -0.5)})); },
                  {"shape.box.half_extents[2]", "-0.5"});
-  expectRejected([&] { world.createBody(withShape(collision::Cone{0.5, 0.0})); }, {"shape.cone.height", "0"});
-  expectRejected([&] { world.createBody(withShape(collision::Cone{kNaN, 1.0})); }, {"shape.cone.radius", "nan"});
+  expectRejected(
+      [&] {
+        world.createBody(withShape(collision::Cone{0.5, 0.0}));
+      },
+      {"shape.cone.height", "0"});
+  expectRejected(
+      [&] {
+        world.createBody(withShape(collision::Cone{kNaN, 1.0}));
+      },
+      {"shape.cone.radius", "nan"});
 }
 
 TEST_F(BadInput, MassAndDensity) {
@@ -159,7 +170,8 @@ TEST_F(BadInput, NonFiniteForcesTorquesAndImpulses) {
   const Vec3 p = world.body(crate).position();
   expectRejected([&] { world.addForce(crate, bad); }, {"force", "nan"});
   expectRejected([&] { world.addForceAtPosition(crate, bad, p); }, {"force"});
-  expectRejected([&] { world.addForceAtPosition(crate, Vec3(1, 0, 0), Vec3(kInf, 0, 0)); }, {"position", "inf"});
+  expectRejected([&] { world.addForceAtPosition(crate, Vec3(1, 0, 0), Vec3(kInf, 0, 0)); },
+                 {"position", "inf"});
   expectRejected([&] { world.addTorque(crate, bad); }, {"torque"});
   expectRejected([&] { world.applyLinearImpulse(crate, bad); }, {"impulse"});
   expectRejected([&] { world.applyImpulseAtPosition(crate, bad, p); }, {"impulse"});
@@ -218,7 +230,8 @@ TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
   // step: that is blamed as a speed, not as leaving, since it did not wander off but was thrown.
   world.clearForces(crate);
   before = fingerprint(world);
-  expectRejected([&] { world.step(kMaxTimeStep); }, {"crate", "beyond the world's bounds", "too large"});
+  expectRejected([&] { world.step(kMaxTimeStep); },
+                 {"crate", "beyond the world's bounds", "too large"});
   // The refused steps kept everything as it was; a sane velocity lets the world go on.
   world.setLinearVelocity(crate, Vec3::Zero());
   EXPECT_NO_THROW(world.step(1.0 / 60.0));
@@ -231,7 +244,8 @@ TEST_F(BadInput, AccumulatorsThatWouldOverflowAreRefused) {
   expectRejected([&] { world.addForce(crate, Vec3(1e308, 0.0, 0.0)); }, {"force", "overflow"});
   world.applyLinearImpulse(crate, Vec3(0.0, 1e308, 0.0));  // 1 kg: the velocity is still finite
   before = fingerprint(world);
-  expectRejected([&] { world.applyLinearImpulse(crate, Vec3(0.0, 1e308, 0.0)); }, {"impulse", "overflow"});
+  expectRejected([&] { world.applyLinearImpulse(crate, Vec3(0.0, 1e308, 0.0)); },
+                 {"impulse", "overflow"});
 }
 
 }  // namespace

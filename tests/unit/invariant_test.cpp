@@ -10,7 +10,8 @@ namespace {
 
 #if defined(TUMBLE_CHECK_INVARIANTS)
 TEST(Invariants, ABrokenOneStopsTheRunAndSaysWhere) {
-  EXPECT_DEATH(TUMBLE_ASSERT(1 + 1 == 3), "internal invariant broken at .*invariant_test.cpp:[0-9]+: 1 \\+ 1 == 3");
+  EXPECT_DEATH(TUMBLE_ASSERT(1 + 1 == 3),
+               "internal invariant broken at .*invariant_test.cpp:[0-9]+: 1 \\+ 1 == 3");
   int evaluated = 0;
   TUMBLE_ASSERT(++evaluated == 1);
   EXPECT_EQ(evaluated, 1);

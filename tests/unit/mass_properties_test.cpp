@@ -132,8 +132,8 @@ TEST(MassProperties, RejectsImpossibleInertia) {
   const MassProperties flatPlate{1.0, Vec3(1.0, 2.0, 3.0)};  // I_z = I_x + I_y: legal
   EXPECT_NO_THROW(validate(flatPlate));
   const MassProperties negative{1.0, Vec3(1.0, -1.0, 1.0)};
-  EXPECT_TRUE(testing::throwsErrorMentioning([&] { validate(negative); },
-                                             {"principal_inertia[1]", "-1"}));
+  EXPECT_TRUE(
+      testing::throwsErrorMentioning([&] { validate(negative); }, {"principal_inertia[1]", "-1"}));
 }
 
 }  // namespace

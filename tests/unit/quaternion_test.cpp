@@ -27,7 +27,8 @@ WorldSettings noGravity() {
 TEST(TutorialExamples, InverseInertiaOfTheChaptersCone) {
   World world(noGravity());
   const Body& cone = world.body(world.createBody(chapterCone()));
-  EXPECT_TRUE(cone.inverseInertiaWorld().isApprox(Vec3(4.0, 1.0 / 0.3, 4.0).asDiagonal().toDenseMatrix(), 1e-15));
+  EXPECT_TRUE(cone.inverseInertiaWorld().isApprox(
+      Vec3(4.0, 1.0 / 0.3, 4.0).asDiagonal().toDenseMatrix(), 1e-15));
 }
 
 // The angular acceleration is read off one step: dw = h I^-1 tau exactly, for an initially still

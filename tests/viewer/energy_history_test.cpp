@@ -29,7 +29,8 @@ TEST(EnergyHistory, AFallingBodyTradesPotentialForKineticEnergy) {
   EXPECT_FLOAT_EQ(energy.kinetic().back(), static_cast<float>(world.kineticEnergy()));
   // Free fall trades one for the other: the 96 J gained match the potential lost to within the
   // substepped integration's first-order drift, g t dt / 2n of height (0.2%).
-  EXPECT_NEAR(energy.kinetic().back() + energy.potential().back(), 0.0, 3e-3 * energy.kinetic().back());
+  EXPECT_NEAR(energy.kinetic().back() + energy.potential().back(), 0.0,
+              3e-3 * energy.kinetic().back());
 }
 
 TEST(EnergyHistory, KeepsOnlyTheLastStepsAndStartsAgainWhenCleared) {

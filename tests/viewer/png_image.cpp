@@ -16,7 +16,8 @@ RgbImage readPng(const std::filesystem::path& file) {
     throw std::runtime_error(file.string() + ": " + image.message);
   }
   image.format = PNG_FORMAT_RGB;
-  RgbImage out{int(image.width), int(image.height), std::vector<std::uint8_t>(PNG_IMAGE_SIZE(image))};
+  RgbImage out{int(image.width), int(image.height),
+               std::vector<std::uint8_t>(PNG_IMAGE_SIZE(image))};
   if (!png_image_finish_read(&image, nullptr, out.rgb.data(), 0, nullptr)) {
     png_image_free(&image);
     throw std::runtime_error(file.string() + ": " + image.message);
@@ -27,7 +28,8 @@ RgbImage readPng(const std::filesystem::path& file) {
 std::size_t distinctColours(const RgbImage& image) {
   std::unordered_set<std::uint32_t> seen;
   for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
-    seen.insert(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
+    seen.insert(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 |
+                image.rgb[i + 2]);
   }
   return seen.size();
 }

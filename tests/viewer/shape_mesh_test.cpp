@@ -27,7 +27,8 @@ Solid solidOf(const viewer::MeshData& mesh, const Mat3& linear, const Vec3& offs
   Solid solid;
   Vec3 moment = Vec3::Zero();
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const Vec3 a = vertex(mesh.indices[t]), b = vertex(mesh.indices[t + 1]), c = vertex(mesh.indices[t + 2]);
+    const Vec3 a = vertex(mesh.indices[t]), b = vertex(mesh.indices[t + 1]),
+               c = vertex(mesh.indices[t + 2]);
     const double v = a.dot(b.cross(c)) / 6.0;
     solid.volume += v;
     moment += v * (a + b + c) / 4.0;
@@ -54,12 +55,15 @@ void expectMeshMatchesBody(const collision::Shape& shape, double volumeTolerance
   const Mat3 linear = placed.orientation.toRotationMatrix() * viewer::meshScale(shape).asDiagonal();
   const Solid solid = solidOf(meshFor(shape), linear, placed.position);
   // Faceted meshes fall short of the curved solids by a known fraction; the centroid does not move.
-  EXPECT_NEAR(solid.volume / collision::volume(shape), 1.0, volumeTolerance) << collision::shapeName(shape);
+  EXPECT_NEAR(solid.volume / collision::volume(shape), 1.0, volumeTolerance)
+      << collision::shapeName(shape);
   // The vertices are floats (7 digits); a cone drawn about the wrong point is h/4 = 0.3 m off.
   EXPECT_LT((solid.centroid - body.position()).norm(), 1e-6) << collision::shapeName(shape);
 }
 
-TEST(ViewerMesh, BoxMatchesItsBody) { expectMeshMatchesBody(collision::Box{Vec3(0.3, 0.8, 1.4)}, 1e-12); }
+TEST(ViewerMesh, BoxMatchesItsBody) {
+  expectMeshMatchesBody(collision::Box{Vec3(0.3, 0.8, 1.4)}, 1e-12);
+}
 
 TEST(ViewerMesh, SphereMatchesItsBody) { expectMeshMatchesBody(collision::Sphere{0.7}, 0.01); }
 

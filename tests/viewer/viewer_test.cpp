@@ -75,7 +75,8 @@ double chromaDistance(const std::array<double, 3>& a, const std::array<double, 3
 
 TEST_F(Viewer, RendersTheSceneNotABlankFrame) {
   const fs::path png = file("frame.png");
-  const ProcessResult run = viewer("tutorial --frames 2 --width 800 --height 450 --screenshot " + png.string());
+  const ProcessResult run =
+      viewer("tutorial --frames 2 --width 800 --height 450 --screenshot " + png.string());
   ASSERT_EQ(run.status, 0) << run.output;
   const RgbImage image = readPng(png);
   ASSERT_EQ(image.width, 800);
@@ -87,8 +88,8 @@ TEST_F(Viewer, RendersTheSceneNotABlankFrame) {
       const auto c = image.at(x, y);
       const int hi = std::max({c[0], c[1], c[2]}), lo = std::min({c[0], c[1], c[2]});
       if (c == kBackground) ++background;
-      else if (hi - lo < 12 && hi > 70) ++floor;     // grey and lit: the floor
-      else if (hi - lo > 60) ++saturated;            // a palette colour: a body
+      else if (hi - lo < 12 && hi > 70) ++floor;  // grey and lit: the floor
+      else if (hi - lo > 60) ++saturated;         // a palette colour: a body
     }
   }
   const double pixels = double(image.width) * image.height;
@@ -176,7 +177,8 @@ TEST_F(Viewer, ClickOffACubesCentreSpinsItAboutRCrossF) {
   const Vec3 expected = r.cross(force) * scene.dt / inertia;
 
   const double cosine = deltaOmega.dot(expected) / (deltaOmega.norm() * expected.norm());
-  EXPECT_GT(cosine, 0.99) << "dw " << deltaOmega.transpose() << ", (r x F) dt / I " << expected.transpose();
+  EXPECT_GT(cosine, 0.99) << "dw " << deltaOmega.transpose() << ", (r x F) dt / I "
+                          << expected.transpose();
   // The magnitude too: within 2 %, above the 0.3 % of damping.
   EXPECT_NEAR(deltaOmega.norm() / expected.norm(), 1.0, 0.02);
 }
@@ -204,8 +206,8 @@ TEST_F(Viewer, BadOptionsAreNamedBeforeAnyWindowOpens) {
   EXPECT_NE(twice.output.find("--width: given twice (640, then 800)"), std::string::npos)
       << twice.output;
   // Clicks are a list: two of them are no repeat, so only the missing display stops this run.
-  const ProcessResult clicks = runCommand(noDisplay + kViewer +
-                                          " tutorial --frames 2 --click 1,1@1 --click 2,2@2");
+  const ProcessResult clicks =
+      runCommand(noDisplay + kViewer + " tutorial --frames 2 --click 1,1@1 --click 2,2@2");
   EXPECT_NE(clicks.output.find("no display"), std::string::npos) << clicks.output;
 }
 
@@ -216,7 +218,8 @@ TEST_F(Viewer, WithoutADisplayBothSayWhyAndFail) {
   EXPECT_NE(viewerRun.output.find("no display"), std::string::npos) << viewerRun.output;
 
   const fs::path png = file("none.png");
-  const ProcessResult cliRun = runCommand(noDisplay + kCli + " run tutorial --steps 1 --png " + png.string());
+  const ProcessResult cliRun =
+      runCommand(noDisplay + kCli + " run tutorial --steps 1 --png " + png.string());
   EXPECT_EQ(cliRun.status, 2) << cliRun.output;
   EXPECT_NE(cliRun.output.find("--png: no display"), std::string::npos) << cliRun.output;
   EXPECT_FALSE(fs::exists(png));

@@ -45,9 +45,10 @@ XvfbDisplay::XvfbDisplay() {
     kill(pid_, SIGTERM);
     waitpid(pid_, &status, 0);
     pid_ = -1;
-    throw std::runtime_error(WIFEXITED(status) && WEXITSTATUS(status) == 127
-                                 ? "Xvfb not found: install the xvfb package (.ci/install-deps does)"
-                                 : "Xvfb did not start within 15 s");
+    throw std::runtime_error(
+        WIFEXITED(status) && WEXITSTATUS(status) == 127
+            ? "Xvfb not found: install the xvfb package (.ci/install-deps does)"
+            : "Xvfb did not start within 15 s");
   }
   name_ = ":" + number;
   setenv("DISPLAY", name_.c_str(), 1);

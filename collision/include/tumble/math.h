@@ -18,8 +18,8 @@ inline constexpr double kMaxCoordinate = 1e7;
 
 /// A rigid placement: a point and an orientation (body to world).
 struct Pose {
-  Vec3 position = Vec3::Zero();                ///< m
-  Quat orientation = Quat::Identity();         ///< unitless, unit norm
+  Vec3 position = Vec3::Zero();         ///< m
+  Quat orientation = Quat::Identity();  ///< unitless, unit norm
 
   /// Maps a point given in this pose's local frame to the parent frame.
   Vec3 transformPoint(const Vec3& local) const { return position + orientation * local; }

@@ -38,7 +38,9 @@ struct ShapeKind<Cone> {
     requirePositiveSize(c.height, prefix + ".height");
   }
 
-  static double volume(const Cone& c) { return std::numbers::pi * c.radius * c.radius * c.height / 3.0; }
+  static double volume(const Cone& c) {
+    return std::numbers::pi * c.radius * c.radius * c.height / 3.0;
+  }
 
   static Vec3 centroid(const Cone& c) {
     // A solid cone's centroid lies a quarter of the height above its base; the frame's origin
@@ -61,7 +63,9 @@ struct ShapeKind<Cone> {
   }
 
   /// The base disc swept up the height.
-  static Vec3 boundingHalfExtents(const Cone& c) { return Vec3(c.radius, 0.5 * c.height, c.radius); }
+  static Vec3 boundingHalfExtents(const Cone& c) {
+    return Vec3(c.radius, 0.5 * c.height, c.radius);
+  }
   static constexpr bool kIsBall = false;
 
   static double reach(const Cone& c) { return std::hypot(c.radius, 0.5 * c.height); }
@@ -77,7 +81,8 @@ struct ShapeKind<Cone> {
       // The base disc, as a polygon of rim points.
       const Mat3 rotation = pose.orientation.toRotationMatrix();
       for (std::size_t k = 0; k < kConeRimPoints; ++k) {
-        f.vertices[k] = pose.position + rotation * Vec3(r * kConeRim[k][0], -half, r * kConeRim[k][1]);
+        f.vertices[k] =
+            pose.position + rotation * Vec3(r * kConeRim[k][0], -half, r * kConeRim[k][1]);
       }
       f.count = kConeRimPoints;
       f.faceNormal = pose.orientation * Vec3(0.0, -1.0, 0.0);
@@ -109,7 +114,8 @@ struct ShapeKind<Cone> {
 
   static double supportReach(const Cone& cone, const Vec3& local) {
     const double apex = 0.5 * cone.height * local.y();
-    const double rim = -0.5 * cone.height * local.y() + cone.radius * std::hypot(local.x(), local.z());
+    const double rim =
+        -0.5 * cone.height * local.y() + cone.radius * std::hypot(local.x(), local.z());
     return std::max(apex, rim);
   }
 

@@ -11,7 +11,9 @@ namespace tumble::collision::detail {
 
 /// The feature of `shape` at `pose` furthest along the unit world `direction`.
 inline Feature supportFeature(const Shape& shape, const Pose& pose, const Vec3& direction) {
-  return visitShape(shape, [&](const auto& s) { return KindOf<decltype(s)>::supportFeature(s, pose, direction); });
+  return visitShape(shape, [&](const auto& s) {
+    return KindOf<decltype(s)>::supportFeature(s, pose, direction);
+  });
 }
 
 /// The support function: max over the shape at `pose` of direction . x, world.
@@ -25,7 +27,9 @@ inline double supportDistance(const Shape& shape, const Pose& pose, const Vec3& 
 /// The world directions of the shape's flat faces (a box's three axes, a cone's axis; none for a
 /// sphere), written to `out`; returns how many.
 inline std::size_t faceDirections(const Shape& shape, const Pose& pose, std::array<Vec3, 3>& out) {
-  return visitShape(shape, [&](const auto& s) { return KindOf<decltype(s)>::faceDirections(s, pose, out); });
+  return visitShape(shape, [&](const auto& s) {
+    return KindOf<decltype(s)>::faceDirections(s, pose, out);
+  });
 }
 
 /// Whether FCL's normal for a pair with this shape is only a start (see normal_refinement.h).

@@ -14,7 +14,7 @@ namespace tumble {
 namespace detail {
 class ImpulseSolver;
 class SnapshotCodec;
-}
+}  // namespace detail
 
 /// How a body moves.
 enum class BodyType {
@@ -26,22 +26,22 @@ enum class BodyType {
 /// Everything needed to create a body. Give at most one of `mass`, `density` and
 /// `massProperties`; with none, a dynamic body weighs 1 kg.
 struct BodyDef {
-  BodyType type = BodyType::Dynamic;                    ///< static, kinematic or dynamic
-  std::string name;                                     ///< for messages, scenes and CSV output
-  collision::Shape shape = collision::Box{};             ///< a 1 m cube unless told otherwise
+  BodyType type = BodyType::Dynamic;          ///< static, kinematic or dynamic
+  std::string name;                           ///< for messages, scenes and CSV output
+  collision::Shape shape = collision::Box{};  ///< a 1 m cube unless told otherwise
   MassDistribution massDistribution = MassDistribution::Solid;  ///< solid, or a sphere's thin shell
-  std::optional<double> mass;                           ///< kg
-  std::optional<double> density;                        ///< kg/m^3
-  std::optional<MassProperties> massProperties;         ///< overrides the shape's own inertia
-  Vec3 position = Vec3::Zero();                         ///< m, of the centre of mass
-  Quat orientation = Quat::Identity();                  ///< body to world, unit norm
-  Vec3 linearVelocity = Vec3::Zero();                   ///< m/s, world
-  Vec3 angularVelocity = Vec3::Zero();                  ///< rad/s, world
-  double linearDamping = 0.0;                           ///< 1/s
-  double angularDamping = 0.0;                          ///< 1/s
-  double gravityScale = 1.0;                            ///< unitless
-  double friction = 0.5;                                ///< Coulomb coefficient, unitless
-  double restitution = 0.0;                             ///< 0 (plastic) to 1 (elastic)
+  std::optional<double> mass;                                   ///< kg
+  std::optional<double> density;                                ///< kg/m^3
+  std::optional<MassProperties> massProperties;  ///< overrides the shape's own inertia
+  Vec3 position = Vec3::Zero();                  ///< m, of the centre of mass
+  Quat orientation = Quat::Identity();           ///< body to world, unit norm
+  Vec3 linearVelocity = Vec3::Zero();            ///< m/s, world
+  Vec3 angularVelocity = Vec3::Zero();           ///< rad/s, world
+  double linearDamping = 0.0;                    ///< 1/s
+  double angularDamping = 0.0;                   ///< 1/s
+  double gravityScale = 1.0;                     ///< unitless
+  double friction = 0.5;                         ///< Coulomb coefficient, unitless
+  double restitution = 0.0;                      ///< 0 (plastic) to 1 (elastic)
   /// m: how far ahead of the contact the normal force acts against rolling (torque = this x N);
   /// 0 rolls forever on a flat floor, a few millimetres is rubber on concrete.
   double rollingResistance = 0.0;
@@ -58,16 +58,17 @@ void validate(const BodyDef& def);
 /// A body's state, read-only to callers: change it through World so that every change is checked.
 class Body {
 public:
-  BodyType type() const { return type_; }                         ///< static, kinematic or dynamic
-  bool isDynamic() const { return type_ == BodyType::Dynamic; }   ///< moved by forces and contacts
-  const std::string& name() const { return name_; }               ///< as given in its BodyDef
-  const collision::Shape& shape() const { return shape_; }        ///< sizes in m, shape frame
+  BodyType type() const { return type_; }                        ///< static, kinematic or dynamic
+  bool isDynamic() const { return type_ == BodyType::Dynamic; }  ///< moved by forces and contacts
+  const std::string& name() const { return name_; }              ///< as given in its BodyDef
+  const collision::Shape& shape() const { return shape_; }       ///< sizes in m, shape frame
   /// Where the shape's own frame sits relative to the centre of mass (a cone's is offset).
   const Pose& colliderPose() const { return colliderPose_; }
 
-  const Vec3& position() const { return position_; }           ///< m, centre of mass
-  const Quat& orientation() const { return orientation_; }     ///< body to world
-  Pose pose() const { return {position_, orientation_}; }      ///< m and unit quaternion, of the COM
+  const Vec3& position() const { return position_; }        ///< m, centre of mass
+  const Quat& orientation() const { return orientation_; }  ///< body to world
+  /// m and unit quaternion, of the COM
+  Pose pose() const { return {position_, orientation_}; }
   const Vec3& linearVelocity() const { return linearVelocity_; }    ///< m/s, world
   const Vec3& angularVelocity() const { return angularVelocity_; }  ///< rad/s, world
   /// m/s: the velocity of the material point at `worldPoint`.
@@ -77,7 +78,7 @@ public:
 
   double mass() const { return mass_; }                ///< kg; 0 for static and kinematic bodies
   double inverseMass() const { return inverseMass_; }  ///< 1/kg
-  const Vec3& principalInertia() const { return principalInertia_; }  ///< kg m^2, body frame
+  const Vec3& principalInertia() const { return principalInertia_; }      ///< kg m^2, body frame
   const Vec3& inverseInertiaBody() const { return inverseInertiaBody_; }  ///< diagonal, body frame
   /// R I_b^-1 R^T, refreshed whenever the orientation changes.
   const Mat3& inverseInertiaWorld() const { return inverseInertiaWorld_; }
@@ -102,9 +103,9 @@ public:
   /// The body's collider in the world's collision module.
   collision::ColliderId collider() const { return collider_; }
 
-  double kineticEnergy() const;      ///< J
-  Vec3 linearMomentum() const;       ///< kg m/s
-  Vec3 angularMomentum() const;      ///< kg m^2/s about the world origin
+  double kineticEnergy() const;  ///< J
+  Vec3 linearMomentum() const;   ///< kg m/s
+  Vec3 angularMomentum() const;  ///< kg m^2/s about the world origin
 
 private:
   friend class World;

@@ -9,7 +9,7 @@ namespace tumble {
 /// kept after its body was destroyed is rejected instead of silently naming a newer body.
 struct BodyId {
   std::uint32_t index = UINT32_MAX;  ///< the body's slot in its world; UINT32_MAX in a default id
-  std::uint32_t generation = 0;  ///< 0 is never issued: a default BodyId is always invalid
+  std::uint32_t generation = 0;      ///< 0 is never issued: a default BodyId is always invalid
 
   /// Equal ids name the same body: same slot, same generation.
   friend bool operator==(const BodyId&, const BodyId&) = default;

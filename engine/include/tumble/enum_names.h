@@ -22,7 +22,9 @@ struct EnumNames;
 
 /// An enum that has a name table.
 template <typename Enum>
-concept NamedEnum = requires { EnumNames<Enum>::names; };
+concept NamedEnum = requires {
+  EnumNames<Enum>::names;
+};
 
 /// Integrator names.
 template <>

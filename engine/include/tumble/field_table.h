@@ -16,10 +16,10 @@ namespace tumble {
 /// The numbers a field accepts: from `low` to `high`, each end open or closed. An infinite end
 /// bounds nothing, and a real-valued field must be finite whatever its range.
 struct Range {
-  double low = -std::numeric_limits<double>::infinity();   ///< the smallest value, or its bound
-  double high = std::numeric_limits<double>::infinity();   ///< the largest value, or its bound
-  bool lowOpen = false;   ///< `low` itself is refused
-  bool highOpen = false;  ///< `high` itself is refused
+  double low = -std::numeric_limits<double>::infinity();  ///< the smallest value, or its bound
+  double high = std::numeric_limits<double>::infinity();  ///< the largest value, or its bound
+  bool lowOpen = false;                                   ///< `low` itself is refused
+  bool highOpen = false;                                  ///< `high` itself is refused
   std::string_view lowMeaning{};  ///< what `low` stands for, said in messages ("every core")
 
   /// Any finite number.
@@ -50,8 +50,8 @@ enum class Stored {
 
 /// The span a viewer's slider covers: a narrower, everyday part of the accepted range.
 struct SliderSpan {
-  double low = 0.0;   ///< the slider's left end
-  double high = 0.0;  ///< the slider's right end
+  double low = 0.0;          ///< the slider's left end
+  double high = 0.0;         ///< the slider's right end
   bool logarithmic = false;  ///< spread the span by ratio rather than by difference
 };
 
@@ -61,12 +61,13 @@ struct Field {
   using RecordType = Record;  ///< the record the field belongs to
   using ValueType = Value;    ///< the field's type
 
-  std::string_view key;   ///< the name in scene files, messages and docs; `--key-with-dashes` on the command line
-  Value Record::*member;  ///< where the value lives
-  std::string_view unit;  ///< SI unit ("m/s", "Hz"); empty for counts, names and pure numbers
-  Range range;            ///< the accepted values of a number; ignored for other types
-  Stored stored;          ///< whether scene files and snapshots keep it
-  SliderSpan slider;      ///< the viewer's slider; for a name any non-empty span shows its list
+  /// the name in scene files, messages and docs; `--key-with-dashes` on the command line
+  std::string_view key;
+  Value Record::*member;     ///< where the value lives
+  std::string_view unit;     ///< SI unit ("m/s", "Hz"); empty for counts, names and pure numbers
+  Range range;               ///< the accepted values of a number; ignored for other types
+  Stored stored;             ///< whether scene files and snapshots keep it
+  SliderSpan slider;         ///< the viewer's slider; for a name any non-empty span shows its list
   std::string_view meaning;  ///< one line for docs and --help
 
   /// The value in `record`.

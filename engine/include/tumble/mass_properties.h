@@ -12,8 +12,8 @@ namespace tumble {
 
 /// What the dynamics needs of a body's matter: its mass and its three principal moments.
 struct MassProperties {
-  double mass = 1.0;                               ///< kg
-  Vec3 principalInertia = Vec3::Constant(1.0);     ///< kg m^2, about the centre of mass
+  double mass = 1.0;                            ///< kg
+  Vec3 principalInertia = Vec3::Constant(1.0);  ///< kg m^2, about the centre of mass
 };
 
 /// Accepted masses, kg. Wide enough for a grain of dust and a ship, narrow enough that the
@@ -30,8 +30,8 @@ inline constexpr double kMaxMoment = 1e30;   ///< kg m^2, the largest principal 
 /// How mass is spread over a shape. A thin shell exists for spheres only.
 enum class MassDistribution { Solid, ThinShell };
 
-MassProperties solidSphereMass(double mass, double radius);    ///< I = 2/5 m r^2
-MassProperties hollowSphereMass(double mass, double radius);   ///< thin shell, I = 2/3 m r^2
+MassProperties solidSphereMass(double mass, double radius);   ///< I = 2/5 m r^2
+MassProperties hollowSphereMass(double mass, double radius);  ///< thin shell, I = 2/3 m r^2
 MassProperties solidCuboidMass(double mass, const Vec3& halfExtents);  ///< I_x = m (y^2+z^2)/12
 /// About the centroid, which lies h/4 above the base: I_axis = 3/10 m r^2,
 /// I_perp = 3/20 m r^2 + 3/80 m h^2.

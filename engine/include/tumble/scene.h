@@ -60,11 +60,11 @@ private:
 
 /// Everything a scene file says, checked but not yet turned into a world.
 struct Scene {
-  std::string name;          ///< the label in buildWorld's messages ("scene 'x'"); may be empty
-  std::string description;   ///< a line for listings; written back by toJson, otherwise unused
-  WorldSettings settings;    ///< the world's; keys the file leaves out keep their defaults
-  double dt = 1.0 / 60.0;    ///< s, the fixed step a run uses
-  double duration = 10.0;    ///< s of simulated time a run lasts unless told otherwise
+  std::string name;             ///< the label in buildWorld's messages ("scene 'x'"); may be empty
+  std::string description;      ///< a line for listings; written back by toJson, otherwise unused
+  WorldSettings settings;       ///< the world's; keys the file leaves out keep their defaults
+  double dt = 1.0 / 60.0;       ///< s, the fixed step a run uses
+  double duration = 10.0;       ///< s of simulated time a run lasts unless told otherwise
   std::vector<BodyDef> bodies;  ///< created by buildWorld in this order
 };
 

@@ -20,7 +20,7 @@ namespace detail {
 class ImpulseSolver;
 class SnapshotCodec;
 struct StepContext;
-}
+}  // namespace detail
 
 /// Wall-clock milliseconds the last step spent in each stage, summed over its substeps (and over
 /// the pieces of a step longer than the longest contact step). The stages run in this order.
@@ -70,8 +70,8 @@ struct StepWarnings {
   /// Bodies whose travel this step exceeded the largest speculative margin, so they may pass
   /// through a thin body unseen (beyond about 95 m/s at 60 Hz).
   std::size_t fastBodies = 0;
-  BodyId fastestBody;          ///< the fastest of them (invalid when there are none)
-  double fastestSpeed = 0.0;   ///< m/s, its speed (linear plus angular times its reach)
+  BodyId fastestBody;         ///< the fastest of them (invalid when there are none)
+  double fastestSpeed = 0.0;  ///< m/s, its speed (linear plus angular times its reach)
   /// Whether any of the above happened.
   bool any() const { return pairsLimited || manifoldsLimited || fastBodies > 0; }
 };
@@ -147,11 +147,12 @@ public:
   };
   /// One pair's contact in the last step.
   struct ContactEvent {
-    BodyId a;                       ///< the first body, in the manifold's order (normal from a to b)
-    BodyId b;                       ///< the second body
-    Vec3 point = Vec3::Zero();      ///< m, world: the centroid of the contact points (zero for End)
-    Vec3 normal = Vec3::UnitY();    ///< unit, world, from a to b
-    double normalForce = 0.0;       ///< N, summed over the points, in the last substep (0 for End)
+    /// the first body, in the manifold's order (normal from a to b)
+    BodyId a;
+    BodyId b;                     ///< the second body
+    Vec3 point = Vec3::Zero();    ///< m, world: the centroid of the contact points (zero for End)
+    Vec3 normal = Vec3::UnitY();  ///< unit, world, from a to b
+    double normalForce = 0.0;     ///< N, summed over the points, in the last substep (0 for End)
   };
   /// The pairs whose contact began, went on, or ended in the last step (or updateContacts), in
   /// collider-pair order. Built on request: a step that nobody asks about pays nothing.
@@ -185,13 +186,13 @@ public:
   /// Contact points the solver worked on in the last step.
   std::size_t solvedContactPoints() const { return solvedPoints_; }
 
-  double time() const { return time_; }              ///< s simulated so far
+  double time() const { return time_; }               ///< s simulated so far
   std::uint64_t stepCount() const { return steps_; }  ///< steps taken so far
 
   // Totals over dynamic bodies, for tests and demos.
-  double kineticEnergy() const;   ///< J
-  Vec3 linearMomentum() const;    ///< kg m/s
-  Vec3 angularMomentum() const;   ///< kg m^2/s, about the world origin
+  double kineticEnergy() const;  ///< J
+  Vec3 linearMomentum() const;   ///< kg m/s
+  Vec3 angularMomentum() const;  ///< kg m^2/s, about the world origin
 
 private:
   friend class detail::SnapshotCodec;  // reads and replaces the whole state (snapshot.h)

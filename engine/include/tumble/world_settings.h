@@ -32,20 +32,22 @@ struct WorldSettings {
   std::optional<SplittingAxes> splittingAxes;
 
   ContactSolver contactSolver = ContactSolver::SoftStep;  ///< how contacts are resolved
-  int iterations = 1;                 ///< velocity iterations per substep
-  int relaxIterations = 1;            ///< soft step: iterations of the bias-free relax pass
-  double contactHertz = 60.0;         ///< soft step: contact stiffness, Hz (at most 1/8 of the substep rate)
+  int iterations = 1;                                     ///< velocity iterations per substep
+  int relaxIterations = 1;  ///< soft step: iterations of the bias-free relax pass
+  /// soft step: contact stiffness, Hz (at most 1/8 of the substep rate)
+  double contactHertz = 60.0;
   double contactDampingRatio = 10.0;  ///< soft step: contact damping ratio, unitless
   double maxPushVelocity = 3.0;       ///< m/s, the fastest that penetration is pushed out
-  double baumgarte = 0.2;             ///< sequential impulse: fraction of penetration fixed per step
+  /// sequential impulse: fraction of penetration fixed per step
+  double baumgarte = 0.2;
   double linearSlop = 0.005;          ///< m of penetration left alone, so resting contact is quiet
   double restitutionThreshold = 1.0;  ///< m/s approach speed below which nothing bounces
   /// Island sleeping: a group of touching bodies that has all stayed slower than the sleep
   /// speeds for `sleepTime` stops being simulated until something wakes it.
   bool sleeping = false;
-  double sleepLinearSpeed = 0.05;     ///< m/s, below which a body counts as resting
-  double sleepAngularSpeed = 0.1;     ///< rad/s, below which a body counts as resting
-  double sleepTime = 0.5;             ///< s a whole island must rest before it sleeps
+  double sleepLinearSpeed = 0.05;  ///< m/s, below which a body counts as resting
+  double sleepAngularSpeed = 0.1;  ///< rad/s, below which a body counts as resting
+  double sleepTime = 0.5;          ///< s a whole island must rest before it sleeps
 
   /// Threads the step may use (for the narrowphase; the rest runs on the calling thread): 1
   /// none beyond the caller, 0 every core, n at most n (up to collision::kMaxThreads, 256).

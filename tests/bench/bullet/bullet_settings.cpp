@@ -48,7 +48,7 @@ std::string describe(const BulletSettings& settings) {
 
 int dynamicBodyCount(const SceneSpec& scene) {
   return static_cast<int>(std::count_if(scene.bodies.begin(), scene.bodies.end(),
-                                         [](const BodySpec& body) { return body.mass > 0.0; }));
+                                        [](const BodySpec& body) { return body.mass > 0.0; }));
 }
 
 }  // namespace

@@ -40,9 +40,7 @@ BulletShape::BulletShape(const BodySpec& body) {
   const double margin = bulletMargin(body);
   Eigen::Vector3d offset = body.shapeOffset;
   switch (body.shape) {
-    case ShapeKind::Sphere:
-      primitive_ = std::make_unique<btSphereShape>(body.radius);
-      break;
+    case ShapeKind::Sphere: primitive_ = std::make_unique<btSphereShape>(body.radius); break;
     case ShapeKind::Box: {
       // btBoxShape keeps its half extents including the margin; setMargin preserves them.
       auto box = std::make_unique<btBoxShape>(toBullet(body.halfExtents));
@@ -90,12 +88,8 @@ double inscribedRadius(const BodySpec& body) {
   const double radial = std::hypot(centre.x(), centre.z());
   double radius = 0.0;
   switch (body.shape) {
-    case ShapeKind::Sphere:
-      radius = body.radius - centre.norm();
-      break;
-    case ShapeKind::Box:
-      radius = (body.halfExtents - centre.cwiseAbs()).minCoeff();
-      break;
+    case ShapeKind::Sphere: radius = body.radius - centre.norm(); break;
+    case ShapeKind::Box: radius = (body.halfExtents - centre.cwiseAbs()).minCoeff(); break;
     case ShapeKind::Cone: {
       const double toBase = centre.y() + 0.5 * body.height;
       const double toSide = (0.5 * body.height - centre.y()) * coneSinHalfAngle(body) - radial;

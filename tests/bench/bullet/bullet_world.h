@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "bullet_settings.h"
 #include "bench_types.h"
+#include "bullet_settings.h"
 
 class btBroadphaseInterface;
 class btCollisionAlgorithmCreateFunc;

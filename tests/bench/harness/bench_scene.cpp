@@ -23,7 +23,9 @@ std::vector<BenchScene> allScenes() {
   return scenes;
 }
 
-SceneSpec spherePile(int count) { return tumble::catalog::toSpec(tumble::catalog::spherePile(count)); }
+SceneSpec spherePile(int count) {
+  return tumble::catalog::toSpec(tumble::catalog::spherePile(count));
+}
 
 SceneSpec restingSpherePile(int count) {
   return tumble::catalog::toSpec(tumble::catalog::restingSpherePile(count));

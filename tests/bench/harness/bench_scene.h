@@ -17,10 +17,10 @@ using tumble::catalog::Measurement;
 using tumble::catalog::Meter;
 
 struct BenchScene {
-  SceneSpec spec;               // spec.duration is the full run's length
-  double quickDuration = 1.0;   // simulated seconds for a smoke run (--quick)
-  std::string answer;           // the known answer the error is measured against, in words
-  double peerTolerance = 0.0;   // the error any engine may show over quickDuration at 1/60 s
+  SceneSpec spec;              // spec.duration is the full run's length
+  double quickDuration = 1.0;  // simulated seconds for a smoke run (--quick)
+  std::string answer;          // the known answer the error is measured against, in words
+  double peerTolerance = 0.0;  // the error any engine may show over quickDuration at 1/60 s
   /// A fresh meter for one run of `duration` seconds at time step `dt` (some references are
   /// sampled at dt; some figures are read over the run's last part).
   std::function<std::unique_ptr<Meter>(double dt, double duration)> makeMeter;

@@ -26,7 +26,8 @@ std::string quoted(const std::string& text) {
 
 std::string stem(const std::string& path) {
   const std::string suffix = ".csv";
-  if (path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (path.size() > suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
     return path.substr(0, path.size() - suffix.size());
   return path;
 }
@@ -53,7 +54,8 @@ CsvOutput::CsvOutput(const std::string& runsPath,
 
 void CsvOutput::write(const RunResult& run) {
   const double perSim = run.simulatedSeconds > 0.0 ? run.wallSeconds / run.simulatedSeconds : 0.0;
-  const double msPerStep = run.steps > 0 ? 1e3 * run.wallSeconds / static_cast<double>(run.steps) : 0.0;
+  const double msPerStep =
+      run.steps > 0 ? 1e3 * run.wallSeconds / static_cast<double>(run.steps) : 0.0;
   runs_ << run.engine << ',' << run.scene << ',' << run.preset << ',' << run.dt << ',' << run.steps
         << ',' << run.status << ',' << run.wallSeconds << ',' << perSim << ',' << msPerStep << ','
         << run.measurement.errorName << ',' << run.measurement.errorUnit << ','
@@ -81,8 +83,8 @@ void CsvOutput::writeStages(std::ostream& out, const std::vector<Figure>& stages
   }
 }
 
-void CsvOutput::info(const std::string& record, const std::string& engine,
-                     const std::string& scene, const std::string& name, const std::string& value) {
+void CsvOutput::info(const std::string& record, const std::string& engine, const std::string& scene,
+                     const std::string& name, const std::string& value) {
   info_ << record << ',' << engine << ',' << scene << ',' << quoted(name) << ',' << quoted(value)
         << '\n';
 }

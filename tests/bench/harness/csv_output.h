@@ -26,7 +26,8 @@ public:
   /// Opens `runsPath`, and beside it `<stem>-scaling.csv` and `<stem>-info.csv`, with a
   /// `stage_<name>_ms` column for each stage any of `adapters` times; throws
   /// std::runtime_error if a file cannot be written.
-  CsvOutput(const std::string& runsPath, const std::vector<std::unique_ptr<EngineAdapter>>& adapters);
+  CsvOutput(const std::string& runsPath,
+            const std::vector<std::unique_ptr<EngineAdapter>>& adapters);
   void write(const RunResult& run);
   void write(const ScalingPoint& point);
   /// Everything the report needs to say about the engines and scenes of this sweep.

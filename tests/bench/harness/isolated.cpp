@@ -56,12 +56,14 @@ ChildOutcome runInChild(const std::function<std::string()>& work, unsigned timeL
     outcome.ok = true;
   } else if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
-    outcome.failure = signal == SIGALRM
-                          ? "timed out after " + std::to_string(timeLimitSeconds) + " s"
-                          : "crashed: signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+    outcome.failure =
+        signal == SIGALRM
+            ? "timed out after " + std::to_string(timeLimitSeconds) + " s"
+            : "crashed: signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   } else {
-    outcome.failure = outcome.text.empty() ? "error: exit code " + std::to_string(WEXITSTATUS(status))
-                                           : outcome.text;
+    outcome.failure = outcome.text.empty()
+                          ? "error: exit code " + std::to_string(WEXITSTATUS(status))
+                          : outcome.text;
   }
   return outcome;
 }

@@ -8,9 +8,9 @@
 namespace bench {
 
 struct ChildOutcome {
-  bool ok = false;       // the child finished and returned its text
-  std::string text;      // what `work` returned, when ok
-  std::string failure;   // otherwise: how the child ended, e.g. "crashed: signal 11"
+  bool ok = false;      // the child finished and returned its text
+  std::string text;     // what `work` returned, when ok
+  std::string failure;  // otherwise: how the child ended, e.g. "crashed: signal 11"
 };
 
 /// Forks, runs `work` in the child with a limit of `timeLimitSeconds` of wall time, and returns

@@ -90,12 +90,15 @@ constexpr unsigned kRunTimeLimitSeconds = 90;
 constexpr double kFinerStepsBudgetSeconds = 20.0;
 constexpr double kSceneBudgetSeconds = 180.0;
 
-bool sweepsAllSteps(const std::string& preset) { return preset == "default" || preset == "accurate"; }
+bool sweepsAllSteps(const std::string& preset) {
+  return preset == "default" || preset == "accurate";
+}
 
 int run(const Options& o) {
   std::vector<std::unique_ptr<EngineAdapter>> adapters;
   for (auto& adapter : makeAdapters())
-    if (o.engines.empty() || o.engines.count(adapter->engine())) adapters.push_back(std::move(adapter));
+    if (o.engines.empty() || o.engines.count(adapter->engine()))
+      adapters.push_back(std::move(adapter));
   for (const std::string& name : o.engines) {
     bool found = false;
     for (const auto& a : adapters) found = found || a->engine() == name;
@@ -147,8 +150,9 @@ int run(const Options& o) {
           out.write(r);
           std::cerr << r.engine << " " << r.scene << " " << r.preset << " 1/" << rate << ": "
                     << r.measurement.errorName << " " << r.measurement.error << " "
-                    << r.measurement.errorUnit << ", " << 1e3 * r.wallSeconds / std::max(r.steps, 1L)
-                    << " ms/step, " << r.status << "\n";
+                    << r.measurement.errorUnit << ", "
+                    << 1e3 * r.wallSeconds / std::max(r.steps, 1L) << " ms/step, " << r.status
+                    << "\n";
         }
       }
     }

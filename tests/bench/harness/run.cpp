@@ -142,16 +142,19 @@ RunResult runScene(EngineAdapter& adapter, const BenchScene& scene, const std::s
   return run;
 }
 
-
 namespace {
 
 // The child's RunResult, one field a line.
 std::string serialize(const RunResult& r) {
   std::ostringstream out;
   out.precision(17);
-  out << r.steps << '\n' << r.status << '\n' << r.wallSeconds << '\n' << r.simulatedSeconds << '\n'
-      << r.measurement.errorName << '\n' << r.measurement.errorUnit << '\n' << r.measurement.error
-      << '\n';
+  out << r.steps << '\n'
+      << r.status << '\n'
+      << r.wallSeconds << '\n'
+      << r.simulatedSeconds << '\n'
+      << r.measurement.errorName << '\n'
+      << r.measurement.errorUnit << '\n'
+      << r.measurement.error << '\n';
   writeFigures(out, r.measurement.figures);
   writeFigures(out, r.stages);
   return out.str();
@@ -180,8 +183,9 @@ RunResult runSceneIsolated(EngineAdapter& adapter, const BenchScene& scene,
   run.scene = scene.spec.name;
   run.preset = preset;
   run.dt = dt;
-  const ChildOutcome child = runInChild(
-      [&] { return serialize(runScene(adapter, scene, preset, dt, duration)); }, timeLimitSeconds);
+  const ChildOutcome child =
+      runInChild([&] { return serialize(runScene(adapter, scene, preset, dt, duration)); },
+                 timeLimitSeconds);
   try {
     if (!child.ok) throw std::runtime_error(child.failure);
     deserialize(child.text, run);

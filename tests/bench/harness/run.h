@@ -13,8 +13,8 @@ namespace bench {
 struct RunResult {
   std::string engine, scene, preset;
   double dt = 0.0;
-  long steps = 0;        // steps taken (fewer than planned if the run blew up)
-  std::string status;    // "ok", "exploded" or "error: <what the adapter threw>"
+  long steps = 0;            // steps taken (fewer than planned if the run blew up)
+  std::string status;        // "ok", "exploded" or "error: <what the adapter threw>"
   double wallSeconds = 0.0;  // in step() calls only
   double simulatedSeconds = 0.0;
   Measurement measurement;

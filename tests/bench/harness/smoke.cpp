@@ -38,7 +38,9 @@ int run(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--engines") engines = listArgument(i, argc, argv);
     else if (arg == "--scenes") sceneNames = listArgument(i, argc, argv);
-    else throw std::invalid_argument("unknown argument '" + arg + "' (see the comment atop smoke.cpp)");
+    else
+      throw std::invalid_argument("unknown argument '" + arg +
+                                  "' (see the comment atop smoke.cpp)");
   }
   int failures = 0, runs = 0;
   for (const auto& adapter : makeAdapters()) {

@@ -17,9 +17,9 @@ inline constexpr double kDefaultTimeConstant = 0.02;  // s
 
 /// The solref that gives a linear spring-damper contact the restitution `e`.
 struct ContactReference {
-  bool isDefault = true;  // e = 0: MuJoCo's own critically damped default
-  double stiffness = 0.0; // 1/s^2, written as solref = (-stiffness, -damping)
-  double damping = 0.0;   // 1/s
+  bool isDefault = true;   // e = 0: MuJoCo's own critically damped default
+  double stiffness = 0.0;  // 1/s^2, written as solref = (-stiffness, -damping)
+  double damping = 0.0;    // 1/s
 };
 
 /// MuJoCo has no coefficient of restitution. A spring-damper with damping ratio zeta rebounds with

@@ -17,11 +17,26 @@ class MjcfStream {
 public:
   MjcfStream() { m_out.precision(17); }  // doubles survive the text round trip exactly
 
-  MjcfStream& operator<<(const std::string& text) { m_out << text; return *this; }
-  MjcfStream& operator<<(const char* text) { m_out << text; return *this; }
-  MjcfStream& operator<<(char c) { m_out << c; return *this; }
-  MjcfStream& operator<<(double value) { m_out << value; return *this; }
-  MjcfStream& operator<<(int value) { m_out << value; return *this; }
+  MjcfStream& operator<<(const std::string& text) {
+    m_out << text;
+    return *this;
+  }
+  MjcfStream& operator<<(const char* text) {
+    m_out << text;
+    return *this;
+  }
+  MjcfStream& operator<<(char c) {
+    m_out << c;
+    return *this;
+  }
+  MjcfStream& operator<<(double value) {
+    m_out << value;
+    return *this;
+  }
+  MjcfStream& operator<<(int value) {
+    m_out << value;
+    return *this;
+  }
   MjcfStream& operator<<(const Eigen::Vector3d& v) {
     m_out << v.x() << ' ' << v.y() << ' ' << v.z();
     return *this;
@@ -67,15 +82,9 @@ void writeGeom(MjcfStream& xml, int index, const BodySpec& body, const Eigen::Ve
                const std::map<ConeKey, int>& meshes) {
   xml << "<geom name=\"g" << index << '"';
   switch (body.shape) {
-    case ShapeKind::Sphere:
-      xml << " type=\"sphere\" size=\"" << body.radius << '"';
-      break;
-    case ShapeKind::Box:
-      xml << " type=\"box\" size=\"" << body.halfExtents << '"';
-      break;
-    case ShapeKind::Cone:
-      xml << " type=\"mesh\" mesh=\"" << meshName(meshes, body) << '"';
-      break;
+    case ShapeKind::Sphere: xml << " type=\"sphere\" size=\"" << body.radius << '"'; break;
+    case ShapeKind::Box: xml << " type=\"box\" size=\"" << body.halfExtents << '"'; break;
+    case ShapeKind::Cone: xml << " type=\"mesh\" mesh=\"" << meshName(meshes, body) << '"'; break;
   }
   xml << " pos=\"" << position << "\" quat=\"" << orientation << '"';
   // condim 1 is MuJoCo's frictionless contact: no tangent rows at all.
@@ -129,8 +138,7 @@ std::string writeMjcf(const SceneSpec& scene, const ContactMaterials& materials,
     xml << "      <inertial pos=\"0 0 0\" mass=\"" << body.mass << "\" diaginertia=\""
         << body.principalInertia << "\"/>\n";
     xml << "      ";
-    writeGeom(xml, index, body, body.shapeOffset, Eigen::Quaterniond::Identity(), bits, dt,
-              meshes);
+    writeGeom(xml, index, body, body.shapeOffset, Eigen::Quaterniond::Identity(), bits, dt, meshes);
     xml << "    </body>\n";
   }
   xml << "  </worldbody>\n";

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "contact_materials.h"
 #include "bench_types.h"
+#include "contact_materials.h"
 
 namespace bench::mujoco {
 

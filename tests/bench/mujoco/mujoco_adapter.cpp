@@ -116,9 +116,7 @@ public:
 
   std::string engine() const override { return "mujoco"; }
   std::string version() const override { return mj_versionString(); }
-  std::vector<Preset> presets(const SceneSpec&) const override {
-    return mujoco::mujocoPresets();
-  }
+  std::vector<Preset> presets(const SceneSpec&) const override { return mujoco::mujocoPresets(); }
   std::string substitutions(const SceneSpec& scene) const override;
 
   void build(const SceneSpec& scene, const std::string& preset, double dt) override;
@@ -201,9 +199,11 @@ void MujocoAdapter::build(const SceneSpec& scene, const std::string& preset, dou
   model->opt.timestep = dt;
   for (int axis = 0; axis < 3; ++axis) model->opt.gravity[axis] = scene.gravity[axis];
   if (model->opt.solver == mjSOL_NEWTON && model->nv > kMaxNewtonDofs)
-    throw std::runtime_error("mujoco adapter: preset " + preset + " uses the Newton solver, whose "
-                             "dense Hessian (nv " + std::to_string(model->nv) + " > " +
-                             std::to_string(kMaxNewtonDofs) + ") would take hours; run preset cg");
+    throw std::runtime_error("mujoco adapter: preset " + preset +
+                             " uses the Newton solver, whose "
+                             "dense Hessian (nv " +
+                             std::to_string(model->nv) + " > " + std::to_string(kMaxNewtonDofs) +
+                             ") would take hours; run preset cg");
   model->nconmax = std::max(kMinContacts, kContactsPerDynamicBody * countDynamic(scene));
   model->njmax = std::max(kRowsPerContact * kMinContacts,
                           std::min(kRowsPerContact * model->nconmax,
@@ -279,8 +279,7 @@ void MujocoAdapter::step() {
   if (!m_data) throw std::logic_error("mujoco adapter: step() before build()");
   std::copy(m_data->qpos, m_data->qpos + m_model->nq, m_savedQpos.begin());
   std::copy(m_data->qvel, m_data->qvel + m_model->nv, m_savedQvel.begin());
-  std::copy(m_data->qacc_warmstart, m_data->qacc_warmstart + m_model->nv,
-            m_savedWarmstart.begin());
+  std::copy(m_data->qacc_warmstart, m_data->qacc_warmstart + m_model->nv, m_savedWarmstart.begin());
   m_savedTime = m_data->time;
   for (StepOutcome outcome = tryStep(); outcome != StepOutcome::Done; outcome = tryStep()) {
     if (outcome == StepOutcome::ContactsFull) {
@@ -288,8 +287,8 @@ void MujocoAdapter::step() {
     } else if (outcome == StepOutcome::RowsFull) {
       // Rows grow on their own, and only as far as the contacts ask (with a margin while it
       // fits): efc_AR costs njmax^2.
-      const int roomy = std::min(m_rowsNeeded + m_rowsNeeded / 2,
-                                 rowsWithin(kLargestBufferBytes, m_model->nv));
+      const int roomy =
+          std::min(m_rowsNeeded + m_rowsNeeded / 2, rowsWithin(kLargestBufferBytes, m_model->nv));
       m_model->njmax = std::max({m_model->njmax + 1, m_rowsNeeded, roomy});
     } else {
       if (m_model->nstack >= kMaxStack)

@@ -36,20 +36,24 @@ std::vector<Preset> mujocoPresets() {
       {"default",
        std::string("MuJoCo's defaults: semi-implicit Euler; Newton solver, 100 iterations, "
                    "tolerance 1e-8; pyramidal friction cones, impratio 1; no noslip; MPR 50 "
-                   "iterations, tolerance 1e-6, one contact per cone pair") + kCommon},
+                   "iterations, tolerance 1e-6, one contact per cone pair") +
+           kCommon},
       {"accurate",
        std::string("RK4 integrator; Newton solver, 1000 iterations, tolerance 1e-12; elliptic "
                    "friction cones, impratio 10 (friction harder than the soft normal, less "
                    "creep); no noslip; MPR 200 iterations, tolerance 1e-10; multiccd on (several "
-                   "contacts per cone pair, experimental in 2.2)") + kCommon},
+                   "contacts per cone pair, experimental in 2.2)") +
+           kCommon},
       {"cg",
        std::string("as default but the CG solver (100 iterations, tolerance 1e-8): MuJoCo 2.2's "
                    "Newton factors a dense nv x nv Hessian every step, so for hundreds of free "
-                   "bodies CG is the faster of its primal solvers") + kCommon},
+                   "bodies CG is the faster of its primal solvers") +
+           kCommon},
       {"implicit",
        std::string("as default but the implicit-in-velocity integrator, which in 2.2 includes "
                    "the Coriolis and centrifugal derivatives (MuJoCo's recommendation for "
-                   "stability; matters for spinning bodies)") + kCommon},
+                   "stability; matters for spinning bodies)") +
+           kCommon},
   };
 }
 

@@ -2,8 +2,8 @@
 // Soft contacts and discrete integration make every answer approximate, so each line prints the
 // numbers and a tolerance; the exit status counts the lines out of tolerance.
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -48,9 +48,10 @@ BodySpec box(Eigen::Vector3d halfExtents, double mass) {
   body.halfExtents = halfExtents;
   body.mass = mass;
   const Eigen::Vector3d e = 2.0 * halfExtents;
-  body.principalInertia = mass / 12.0 * Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(),
-                                                        e.x() * e.x() + e.z() * e.z(),
-                                                        e.x() * e.x() + e.y() * e.y());
+  body.principalInertia =
+      mass / 12.0 *
+      Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(),
+                      e.x() * e.x() + e.y() * e.y());
   return body;
 }
 
@@ -130,7 +131,8 @@ void spinningBox(bench::EngineAdapter& adapter, const std::string& preset) {
   scene.gravity.setZero();
   scene.needs = {false, false, true, false};
   BodySpec block = box({0.5, 0.25, 0.125}, 1.0);  // principal moments all different
-  block.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  block.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   // Mostly about the major axis, with a wobble.
   block.angularVelocity = block.orientation * Eigen::Vector3d(0.2, 0.3, 5.0);
   scene.bodies = {block};
@@ -140,8 +142,8 @@ void spinningBox(bench::EngineAdapter& adapter, const std::string& preset) {
   const BodyState s = simulate(adapter, scene, preset, 1.0 / 60.0, 10.0)[0];
   const double e0 = kineticEnergy(block, start);
   const double l0 = angularMomentum(block, start).norm();
-  report(preset, "spin: energy relative change after 10 s", kineticEnergy(block, s) / e0 - 1.0,
-         0.0, 0.05);
+  report(preset, "spin: energy relative change after 10 s", kineticEnergy(block, s) / e0 - 1.0, 0.0,
+         0.05);
   report(preset, "spin: |L| relative change after 10 s",
          angularMomentum(block, s).norm() / l0 - 1.0, 0.0, 0.05);
   report(preset, "spin: direction of L (rad)",
@@ -158,15 +160,16 @@ void principalSpin(bench::EngineAdapter& adapter, const std::string& preset) {
   scene.name = "principal_spin";
   scene.gravity.setZero();
   BodySpec block = box({0.5, 0.25, 0.125}, 1.0);
-  block.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()));
+  block.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()));
   const Eigen::Vector3d axisWorld = block.orientation * Eigen::Vector3d::UnitZ();
   const double rate = 2.0, t = 1.0;
   block.angularVelocity = rate * axisWorld;
   scene.bodies = {block};
   const BodyState s = simulate(adapter, scene, preset, 1.0 / 60.0, t)[0];
   const Eigen::Quaterniond expected = Eigen::AngleAxisd(rate * t, axisWorld) * block.orientation;
-  report(preset, "principal spin: world w error", (s.angularVelocity - block.angularVelocity).norm(),
-         0.0, 1e-6);
+  report(preset, "principal spin: world w error",
+         (s.angularVelocity - block.angularVelocity).norm(), 0.0, 1e-6);
   report(preset, "principal spin: orientation error (rad)", s.orientation.angularDistance(expected),
          0.0, 1e-6);
 }
@@ -199,8 +202,8 @@ void coneCentreOfMass(bench::EngineAdapter& adapter, const std::string& preset) 
   adapter.build(scene, preset, 1.0 / 60.0);
   std::vector<BodyState> states;
   adapter.readStates(states);
-  report(preset, "cone: reported position at t=0 - spec", (states[0].position - body.position).norm(),
-         0.0, 0.0);
+  report(preset, "cone: reported position at t=0 - spec",
+         (states[0].position - body.position).norm(), 0.0, 0.0);
   const BodyState s = simulate(adapter, scene, preset, 1.0 / 60.0, 0.5)[0];
   report(preset, "cone: centre of mass moved while spinning", (s.position - body.position).norm(),
          0.0, 1e-12);
@@ -238,8 +241,8 @@ void bounce(bench::EngineAdapter& adapter, const std::string& preset, double res
     if (rising) apex = std::max(apex, s.position.y() - 0.1);
     if (rising && s.linearVelocity.y() < 0.0) break;
   }
-  const std::string what = "bounce e=" + std::to_string(restitution).substr(0, 4) +
-                           ": rebound/impact speed";
+  const std::string what =
+      "bounce e=" + std::to_string(restitution).substr(0, 4) + ": rebound/impact speed";
   report(preset, what.c_str(), std::sqrt(std::max(0.0, apex) / dropHeight), restitution, 0.1);
 }
 
@@ -271,8 +274,10 @@ void rebuildIsFresh(bench::EngineAdapter& adapter, const std::string& preset) {
   scene.bodies = {ground(), block};
   const BodyState first = simulate(adapter, scene, preset, 1.0 / 60.0, 1.0)[1];
   const BodyState second = simulate(adapter, scene, preset, 1.0 / 60.0, 1.0)[1];
-  report(preset, "rebuild: same result twice", (first.position - second.position).norm() +
-         (first.angularVelocity - second.angularVelocity).norm(), 0.0, 0.0);
+  report(preset, "rebuild: same result twice",
+         (first.position - second.position).norm() +
+             (first.angularVelocity - second.angularVelocity).norm(),
+         0.0, 0.0);
 }
 
 void crowdedFloor(bench::EngineAdapter& adapter, const std::string& preset) {

@@ -5,8 +5,8 @@
 #include <ode/ode.h>
 
 #include <algorithm>
-#include <cstdarg>
 #include <cmath>
+#include <cstdarg>
 #include <deque>
 #include <memory>
 #include <stdexcept>
@@ -112,10 +112,8 @@ public:
 
   void step() {
     dSpaceCollide(ode_.space, this, &OdeScene::nearCallback);
-    if (settings_.stepper == ode::OdeStepper::QuickStep)
-      dWorldQuickStep(ode_.world, dt_);
-    else
-      dWorldStep(ode_.world, dt_);
+    if (settings_.stepper == ode::OdeStepper::QuickStep) dWorldQuickStep(ode_.world, dt_);
+    else dWorldStep(ode_.world, dt_);
     dJointGroupEmpty(ode_.contacts);
   }
 
@@ -138,14 +136,13 @@ public:
 
 private:
   struct Body {
-    dBodyID body = nullptr;   // null for a static body
-    BodyState staticState;    // what a static body reports
+    dBodyID body = nullptr;  // null for a static body
+    BodyState staticState;   // what a static body reports
   };
 
   dGeomID createGeom(const BodySpec& spec) {
     switch (spec.shape) {
-      case ShapeKind::Sphere:
-        return dCreateSphere(ode_.space, spec.radius);
+      case ShapeKind::Sphere: return dCreateSphere(ode_.space, spec.radius);
       case ShapeKind::Box:
         return dCreateBox(ode_.space, 2.0 * spec.halfExtents.x(), 2.0 * spec.halfExtents.y(),
                           2.0 * spec.halfExtents.z());
@@ -266,7 +263,8 @@ public:
     for (const BodySpec& body : scene.bodies) {
       if (body.shape == ShapeKind::Cone)
         return "no cone primitive: a closed triangle mesh (dCreateTriMesh) of the apex and a "
-               "regular " + std::to_string(ode::kConeMeshSides) +
+               "regular " +
+               std::to_string(ode::kConeMeshSides) +
                "-gon inscribed in the base (ODE's convex hulls collide through libccd with one "
                "contact point per pair); mesh contacts are cut to the " +
                std::to_string(ode::kContactsPerPair) +

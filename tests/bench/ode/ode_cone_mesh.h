@@ -16,8 +16,8 @@ namespace bench::ode {
 inline constexpr int kConeMeshSides = 32;
 
 struct ConeMesh {
-  std::vector<double> points;       // x y z per vertex; 0 is the apex, 1.. the base ring
-  std::vector<dTriIndex> triangles; // three vertices each, counter-clockwise seen from outside
+  std::vector<double> points;        // x y z per vertex; 0 is the apex, 1.. the base ring
+  std::vector<dTriIndex> triangles;  // three vertices each, counter-clockwise seen from outside
 
   int pointCount() const { return static_cast<int>(points.size() / 3); }
   int indexCount() const { return static_cast<int>(triangles.size()); }

@@ -11,16 +11,13 @@ std::string describe(const OdeSettings& s) {
   if (s.stepper == OdeStepper::QuickStep)
     out << "dWorldQuickStep (PGS) " << s.quickStepIterations << " iterations, SOR w "
         << s.quickStepOverRelaxation;
-  else
-    out << "dWorldStep (exact LCP, Dantzig)";
+  else out << "dWorldStep (exact LCP, Dantzig)";
   out << "; one step per dt, no substeps; ERP " << s.erp << ", CFM " << s.cfm
       << "; gyroscopic mode " << (s.gyroscopic ? "on" : "off") << ", finite rotation mode "
-      << (s.finiteRotation ? "on" : "off")
-      << "; contact surface layer " << s.contactSurfaceLayer << " m, max correcting velocity ";
-  if (s.contactMaxCorrectingVelocity < 0.0)
-    out << "unlimited";
-  else
-    out << s.contactMaxCorrectingVelocity << " m/s";
+      << (s.finiteRotation ? "on" : "off") << "; contact surface layer " << s.contactSurfaceLayer
+      << " m, max correcting velocity ";
+  if (s.contactMaxCorrectingVelocity < 0.0) out << "unlimited";
+  else out << s.contactMaxCorrectingVelocity << " m/s";
   out << "; up to " << s.maxContactsPerPair
       << " contacts per pair from dCollide, contact joints with dContactApprox1 (friction pyramid,"
          " mu sqrt(mu_a mu_b)) and dContactBounce (max(e_a, e_b), bounce_vel 1 m/s)"

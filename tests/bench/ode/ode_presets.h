@@ -24,8 +24,8 @@ struct OdeSettings {
   double erp = 0.2;
   double cfm = 1e-10;
   bool gyroscopic = true;
-  bool finiteRotation = false;  // dBodySetFiniteRotationMode
-  double contactSurfaceLayer = 0.0;  // m of overlap left uncorrected
+  bool finiteRotation = false;                 // dBodySetFiniteRotationMode
+  double contactSurfaceLayer = 0.0;            // m of overlap left uncorrected
   double contactMaxCorrectingVelocity = -1.0;  // m/s; negative = unlimited (ODE's default)
   int maxContactsPerPair = kContactsPerPair;
 };

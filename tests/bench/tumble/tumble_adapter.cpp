@@ -23,7 +23,9 @@ class TumbleAdapter : public EngineAdapter {
 public:
   std::string engine() const override { return "tumble"; }
   std::string version() const override { return TUMBLE_BENCH_TUMBLE_VERSION; }
-  std::vector<Preset> presets(const SceneSpec& scene) const override { return tumblePresets(scene); }
+  std::vector<Preset> presets(const SceneSpec& scene) const override {
+    return tumblePresets(scene);
+  }
   std::string substitutions(const SceneSpec&) const override { return ""; }
 
   void build(const SceneSpec& scene, const std::string& preset, double dt) override {

@@ -14,8 +14,8 @@ struct TumblePreset {
 // Scenes with this many bodies cost seconds per run: they get the sweep's main points only.
 constexpr std::size_t kLargeScene = 100;
 bool inLargeSceneSweep(const std::string& name) {
-  return name == "default" || name == "accurate" || name == "threads2" || name == "substeps2" || name == "substeps4" ||
-         name == "sequential_impulse" || name == "symplectic4";
+  return name == "default" || name == "accurate" || name == "threads2" || name == "substeps2" ||
+         name == "substeps4" || name == "sequential_impulse" || name == "symplectic4";
 }
 
 // The peers step on one thread, so every preset does too unless its name says otherwise.
@@ -80,9 +80,11 @@ const std::vector<TumblePreset>& table() {
   static const std::vector<TumblePreset> presets{
       {{"default",
         "WorldSettings{} on one thread: soft step, 8 substeps, 60 Hz, 1 iteration + 1 relax, symplectic2"},
-       false, defaults},
+       false,
+       defaults},
       {{"threads2", "default on two threads (the same states, bit for bit)"}, true, twoThreads},
-      {{"accurate", "soft step, 16 substeps, 120 Hz, 2 iterations + 2 relax, symplectic4"}, false,
+      {{"accurate", "soft step, 16 substeps, 120 Hz, 2 iterations + 2 relax, symplectic4"},
+       false,
        accurate},
       {{"substeps1", "default with 1 substep (contacts capped at 7.5 Hz)"}, false, substeps<1>},
       {{"substeps2", "default with 2 substeps (contacts capped at 15 Hz)"}, false, substeps<2>},
@@ -90,16 +92,21 @@ const std::vector<TumblePreset>& table() {
       {{"substeps16", "default with 16 substeps"}, false, substeps<16>},
       {{"sleeping_on", "default with island sleeping on"}, false, sleepingOn},
       {{"iterations4", "default with 4 velocity iterations per substep"}, true, iterations4},
-      {{"sequential_impulse", "sequential impulse, 1 substep, 10 iterations, Baumgarte 0.2"}, true,
+      {{"sequential_impulse", "sequential impulse, 1 substep, 10 iterations, Baumgarte 0.2"},
+       true,
        sequentialImpulse},
-      {{"tutorial", "default with the tutorial integrator (no gyroscopic term)"}, false,
+      {{"tutorial", "default with the tutorial integrator (no gyroscopic term)"},
+       false,
        integrator<AngularIntegrator::Tutorial>},
-      {{"implicit_gyroscopic", "default with the implicit gyroscopic integrator"}, false,
+      {{"implicit_gyroscopic", "default with the implicit gyroscopic integrator"},
+       false,
        integrator<AngularIntegrator::ImplicitGyroscopic>},
-      {{"symplectic4", "default with the fourth-order symplectic integrator"}, false,
+      {{"symplectic4", "default with the fourth-order symplectic integrator"},
+       false,
        integrator<AngularIntegrator::Symplectic4>},
       {{"friction_on", "default with friction 0.5 on every body, which the scene does not need"},
-       true, defaults},
+       true,
+       defaults},
   };
   return presets;
 }

@@ -43,19 +43,20 @@ struct ContactPair {
 /// What one update() changes: the manifolds with their point ids, ages and accumulated impulses,
 /// the candidate pairs and the events, plus the settings (the engine's margin changes per step).
 struct ContactState {
-  CollisionSettings settings;               ///< m and rad, as CollisionWorld::settings()
-  std::vector<Manifold> manifolds;          ///< sorted by (a, b), as CollisionWorld::manifolds()
-  std::vector<ContactPair> candidates;      ///< as CollisionWorld::candidatePairs()
-  std::vector<ContactPair> beginEvents;     ///< as CollisionWorld::beginEvents()
-  std::vector<ContactPair> persistEvents;   ///< as CollisionWorld::persistEvents()
-  std::vector<ContactPair> endEvents;       ///< as CollisionWorld::endEvents()
+  CollisionSettings settings;              ///< m and rad, as CollisionWorld::settings()
+  std::vector<Manifold> manifolds;         ///< sorted by (a, b), as CollisionWorld::manifolds()
+  std::vector<ContactPair> candidates;     ///< as CollisionWorld::candidatePairs()
+  std::vector<ContactPair> beginEvents;    ///< as CollisionWorld::beginEvents()
+  std::vector<ContactPair> persistEvents;  ///< as CollisionWorld::persistEvents()
+  std::vector<ContactPair> endEvents;      ///< as CollisionWorld::endEvents()
 };
 
 /// One collider, with the pose it was last given.
 struct ColliderRecord {
-  ColliderId id = 0;                ///< its handle, kept so that manifolds and bodies still name it
-  Shape shape = Sphere{};           ///< its geometry
-  Pose localPose;                   ///< m and unit quaternion: the shape's frame in its body's frame
+  ColliderId id = 0;       ///< its handle, kept so that manifolds and bodies still name it
+  Shape shape = Sphere{};  ///< its geometry
+  /// m and unit quaternion: the shape's frame in its body's frame
+  Pose localPose;
   Pose worldPose;                   ///< m and unit quaternion: the shape's frame in the world
   std::uint64_t owner = 0;          ///< the engine's body handle
   bool isStatic = false;            ///< static-vs-static pairs are skipped
@@ -66,9 +67,9 @@ struct ColliderRecord {
 /// The whole collision world: colliders in ascending id order, the next id to hand out, and the
 /// contact state.
 struct CollisionState {
-  ColliderId nextId = 1;                ///< every id below it has been issued, none at or above
+  ColliderId nextId = 1;                  ///< every id below it has been issued, none at or above
   std::vector<ColliderRecord> colliders;  ///< ascending id, each id once
-  ContactState contacts;                ///< manifolds, candidates, events and settings
+  ContactState contacts;                  ///< manifolds, candidates, events and settings
 };
 
 /// Throws tumble::Error naming the field (e.g. "colliders[2].shape.cone.radius = -1: ...") for

@@ -56,22 +56,22 @@ struct UpdateBudget {
 
 /// Everything needed to add a collider.
 struct ColliderDef {
-  Shape shape = Sphere{};       ///< its geometry, sizes in m
-  Pose localPose;               ///< the shape's frame in its body's frame (body origin = COM)
-  Pose bodyPose;                ///< the body's initial world pose
-  std::uint64_t owner = 0;      ///< the engine's body handle; pairs with the same owner are skipped
-  bool isStatic = false;        ///< static-vs-static pairs are skipped
-  std::uint32_t group = 1;      ///< the categories this collider belongs to (bits)
+  Shape shape = Sphere{};   ///< its geometry, sizes in m
+  Pose localPose;           ///< the shape's frame in its body's frame (body origin = COM)
+  Pose bodyPose;            ///< the body's initial world pose
+  std::uint64_t owner = 0;  ///< the engine's body handle; pairs with the same owner are skipped
+  bool isStatic = false;    ///< static-vs-static pairs are skipped
+  std::uint32_t group = 1;  ///< the categories this collider belongs to (bits)
   std::uint32_t mask = kAllGroups;  ///< the categories it collides with (bits)
 };
 
 /// The nearest collider a ray met.
 struct RayHit {
-  ColliderId collider = 0;       ///< the collider hit
-  std::uint64_t owner = 0;       ///< its owner, the engine's body handle
-  Vec3 point = Vec3::Zero();     ///< m, world
-  Vec3 normal = Vec3::UnitY();   ///< unit, world, outward (-direction when the ray started inside)
-  double distance = 0.0;         ///< m along the normalised direction
+  ColliderId collider = 0;      ///< the collider hit
+  std::uint64_t owner = 0;      ///< its owner, the engine's body handle
+  Vec3 point = Vec3::Zero();    ///< m, world
+  Vec3 normal = Vec3::UnitY();  ///< unit, world, outward (-direction when the ray started inside)
+  double distance = 0.0;        ///< m along the normalised direction
   bool startedInside = false;   ///< the origin lies inside the collider (distance 0)
 };
 

@@ -27,18 +27,18 @@ struct ContactPoint {
   std::uint32_t age = 0;         ///< updates this point has been matched in a row (0 = new)
 
   // Accumulated impulses the solver writes back after a step and reads to warm start the next.
-  double normalImpulse = 0.0;                 ///< N s, along the manifold normal
-  std::array<double, 2> tangentImpulse{};     ///< N s, along tangent1 and tangent2
+  double normalImpulse = 0.0;              ///< N s, along the manifold normal
+  std::array<double, 2> tangentImpulse{};  ///< N s, along tangent1 and tangent2
 };
 
 /// Where the narrowphase last built a manifold. While the two colliders keep nearly this relative
 /// pose, update() refreshes the points from their anchors instead of running the narrowphase
 /// again (CollisionWorld::update, docs/collision.md).
 struct ManifoldBuild {
-  bool valid = false;             ///< false: the next update() runs the narrowphase for this pair
-  Pose relativePose;              ///< m and unit quaternion: B's shape frame in A's shape frame
-  Vec3 normalInA = Vec3::UnitY(); ///< unit, the normal in A's shape frame
-  double margin = 0.0;            ///< m, the speculative margin it was built with
+  bool valid = false;              ///< false: the next update() runs the narrowphase for this pair
+  Pose relativePose;               ///< m and unit quaternion: B's shape frame in A's shape frame
+  Vec3 normalInA = Vec3::UnitY();  ///< unit, the normal in A's shape frame
+  double margin = 0.0;             ///< m, the speculative margin it was built with
 };
 
 /// The contact between one pair of colliders: a shared normal and up to four points.
@@ -52,7 +52,7 @@ struct Manifold {
   Vec3 tangent1 = Vec3::UnitZ();
   Vec3 tangent2 = Vec3::UnitX();  ///< unit, world, perpendicular to the normal and tangent1
   std::array<ContactPoint, kMaxManifoldPoints> points{};  ///< the first pointCount are in use
-  std::size_t pointCount = 0;                              ///< 0 to kMaxManifoldPoints
+  std::size_t pointCount = 0;                             ///< 0 to kMaxManifoldPoints
   ManifoldBuild build;  ///< the pose its points were found at, for reusing them
 
   /// The points in use, writable (the solver stores impulses in them).

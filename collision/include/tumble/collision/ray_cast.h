@@ -9,10 +9,10 @@ namespace tumble::collision {
 
 /// Where a ray first meets one shape.
 struct ShapeRayHit {
-  double distance = 0.0;         ///< m along the unit direction; 0 when the ray starts inside
-  Vec3 point = Vec3::Zero();     ///< m, world
-  Vec3 normal = Vec3::UnitY();   ///< unit, world, the outward surface normal (-direction inside)
-  bool startedInside = false;    ///< the origin lies inside the shape (then distance is 0)
+  double distance = 0.0;        ///< m along the unit direction; 0 when the ray starts inside
+  Vec3 point = Vec3::Zero();    ///< m, world
+  Vec3 normal = Vec3::UnitY();  ///< unit, world, the outward surface normal (-direction inside)
+  bool startedInside = false;   ///< the origin lies inside the shape (then distance is 0)
 };
 
 /// The first hit of `origin + t * direction`, t in [0, maxDistance], on `shape` at `pose`.

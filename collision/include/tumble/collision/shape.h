@@ -45,8 +45,9 @@ struct Overloaded : Handlers... {
 /// compile error wherever it is not yet handled.
 template <class... Handlers>
 decltype(auto) visitShape(const Shape& shape, Handlers&&... handlers) {
-  return std::visit(detail::Overloaded<std::remove_cvref_t<Handlers>...>{std::forward<Handlers>(handlers)...},
-                    shape);
+  return std::visit(
+      detail::Overloaded<std::remove_cvref_t<Handlers>...>{std::forward<Handlers>(handlers)...},
+      shape);
 }
 
 /// m: the largest accepted radius, height or half extent. libccd's penetration search stops

@@ -17,8 +17,9 @@ namespace tumble::detail {
 }  // namespace tumble::detail
 
 // Variadic, so that a condition with commas in braces or template arguments needs no parentheses.
-#define TUMBLE_ASSERT(...) \
-  ((__VA_ARGS__) ? static_cast<void>(0) : ::tumble::detail::invariantBroken(#__VA_ARGS__, __FILE__, __LINE__))
+#define TUMBLE_ASSERT(...)              \
+  ((__VA_ARGS__) ? static_cast<void>(0) \
+                 : ::tumble::detail::invariantBroken(#__VA_ARGS__, __FILE__, __LINE__))
 #else
 #define TUMBLE_ASSERT(...) static_cast<void>(sizeof(__VA_ARGS__))
 #endif

@@ -1,7 +1,7 @@
 #pragma once
 // Argument checks shared by the public entry points of both libraries, so that the engine and the
-// collision module word a bad value the same way. Each throws tumble::Error "field = value: reason".
-// Internal: on the include path of Tumble's own sources only, never installed.
+// collision module word a bad value the same way. Each throws tumble::Error "field = value:
+// reason". Internal: on the include path of Tumble's own sources only, never installed.
 
 #include <cstddef>
 #include <string>
