@@ -165,7 +165,7 @@ void CollisionWorld::update() {
   // when there are threads.
   std::vector<Manifold>& fresh = impl.spareManifolds;
   std::vector<PairOutcome>& outcomes = impl.pairOutcomes;
-  std::vector<std::size_t>& misses = impl.cacheMisses;
+  std::vector<Impl::CacheMiss>& misses = impl.cacheMisses;
   const std::size_t pairCount = impl.rawPairs.size();
   ::tumble::detail::reserveGrowing(fresh, pairCount);
   fresh.resize(pairCount);
@@ -194,15 +194,13 @@ void CollisionWorld::update() {
                 ContactPoint{});
       outcomes[i] = PairOutcome::Reused;
     } else {
-      misses.push_back(i);
+      misses.push_back({i, margin});
     }
   }
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t i = misses[k];
-      const detail::Broadphase::Pair& pair = impl.rawPairs[i];
-      outcomes[i] =
-          buildPair(pair, detail::pairMargin(*pair.colliderA, *pair.colliderB, base), fresh[i]);
+      const auto [i, margin] = misses[k];
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[i]);
     }
   });
 

@@ -89,8 +89,13 @@ struct CollisionWorld::Impl {
   /// Per candidate pair of the update in progress: what became of it (filled out of order, in
   /// parallel, read in pair order).
   std::vector<detail::PairOutcome> pairOutcomes;
-  /// The candidate pairs of the update in progress that the pair cache could not answer.
-  std::vector<std::size_t> cacheMisses;
+  /// The candidate pairs of the update in progress that the pair cache could not answer, each
+  /// with its margin.
+  struct CacheMiss {
+    std::size_t pair;
+    double margin;
+  };
+  std::vector<CacheMiss> cacheMisses;
   tumble::detail::Workers workers;
 
   /// The shape-derived fields of a collider whose shape is set.

@@ -43,33 +43,32 @@ BodyDef cube(const std::string& name, const Vec3& position, double size) {
   return body;
 }
 
-BodyDef solidBox(const std::string& name, const Vec3& halfExtents, double mass,
-                 const Vec3& position) {
+namespace {
+
+BodyDef solidBody(const std::string& name, const collision::Shape& shape, double mass,
+                  const Vec3& position) {
   BodyDef body;
   body.name = name;
-  body.shape.emplace<collision::Box>(halfExtents);
+  body.shape = shape;
   body.mass = mass;
   body.position = position;
   return body;
 }
 
+}  // namespace
+
+BodyDef solidBox(const std::string& name, const Vec3& halfExtents, double mass,
+                 const Vec3& position) {
+  return solidBody(name, collision::Box{halfExtents}, mass, position);
+}
+
 BodyDef solidSphere(const std::string& name, double radius, double mass, const Vec3& position) {
-  BodyDef body;
-  body.name = name;
-  body.shape.emplace<collision::Sphere>(radius);
-  body.mass = mass;
-  body.position = position;
-  return body;
+  return solidBody(name, collision::Sphere{radius}, mass, position);
 }
 
 BodyDef solidCone(const std::string& name, double radius, double height, double mass,
                   const Vec3& position) {
-  BodyDef body;
-  body.name = name;
-  body.shape.emplace<collision::Cone>(radius, height);
-  body.mass = mass;
-  body.position = position;
-  return body;
+  return solidBody(name, collision::Cone{radius, height}, mass, position);
 }
 
 Quat aboutAxis(const Vec3& axis, double angle) {
