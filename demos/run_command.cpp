@@ -12,6 +12,7 @@
 #include "progress_bar.h"
 #include "scene_files.h"
 #include "terminal_text.h"
+#include "tumble/enum_names.h"
 #include "tumble/scene.h"
 #include "viewer/snapshot.h"
 
@@ -126,8 +127,8 @@ void printSummary(const Scene& scene, const World& world, std::int64_t steps, do
   std::printf("  bodies %zu, steps %lld of %.6f s (%.3f s simulated)\n", world.bodyCount(),
               static_cast<long long>(steps), scene.dt, world.time());
   std::printf("  integrator %s, solver %s, substeps %d, iterations %d\n",
-              std::string(integratorName(s.angularIntegrator)).c_str(),
-              std::string(solverName(s.contactSolver)).c_str(), s.substeps, s.iterations);
+              std::string(nameOf(s.angularIntegrator)).c_str(),
+              std::string(nameOf(s.contactSolver)).c_str(), s.substeps, s.iterations);
   const std::string threads =
       s.threads == 0 ? std::string("every core") : std::to_string(s.threads);
   std::printf("  cost                     %.4f ms per step (threads: %s)\n",

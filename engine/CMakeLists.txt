@@ -8,7 +8,6 @@ add_library(tumble_engine
   src/integrators.cpp
   src/mass_properties.cpp
   src/scene_build.cpp
-  src/scene_names.cpp
   src/scene_reader.cpp
   src/scene_writer.cpp
   src/snapshot.cpp

@@ -15,37 +15,37 @@ bool contains(const Aabb& outer, const Aabb& inner) {
 void Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter& filter,
                      const Aabb& box) {
   std::uint32_t slot;
-  if (m_free.empty()) {
-    slot = static_cast<std::uint32_t>(m_proxies.size());
-    m_proxies.emplace_back();  // not dirty
+  if (free_.empty()) {
+    slot = static_cast<std::uint32_t>(proxies_.size());
+    proxies_.emplace_back();  // not dirty
   } else {
-    slot = m_free.back();
-    m_free.pop_back();
+    slot = free_.back();
+    free_.pop_back();
   }
   // A slot emptied since the last update is still listed as dirty; it stays listed once.
-  const bool listed = m_proxies[slot].dirty;
-  m_proxies[slot] = {id, collider, filter, box, box.inflated(kFatAllowance), true, listed};
-  m_index[id] = slot;
+  const bool listed = proxies_[slot].dirty;
+  proxies_[slot] = {id, collider, filter, box, box.inflated(kFatAllowance), true, listed};
+  index_[id] = slot;
   markDirty(slot);
 }
 
 void Broadphase::remove(ColliderId id) {
-  auto it = m_index.find(id);
-  if (it == m_index.end()) {
+  auto it = index_.find(id);
+  if (it == index_.end()) {
     return;
   }
-  m_proxies[it->second].alive = false;
+  proxies_[it->second].alive = false;
   markDirty(it->second);  // its pairs go at the next update
-  m_free.push_back(it->second);
-  m_index.erase(it);
+  free_.push_back(it->second);
+  index_.erase(it);
 }
 
 void Broadphase::move(ColliderId id, const Aabb& box) {
-  auto it = m_index.find(id);
-  if (it == m_index.end()) {
+  auto it = index_.find(id);
+  if (it == index_.end()) {
     return;
   }
-  Proxy& p = m_proxies[it->second];
+  Proxy& p = proxies_[it->second];
   p.box = box;
   if (!contains(p.fat, box)) {
     p.fat = box.inflated(kFatAllowance);
@@ -54,9 +54,9 @@ void Broadphase::move(ColliderId id, const Aabb& box) {
 }
 
 void Broadphase::markDirty(std::uint32_t slot) {
-  if (!m_proxies[slot].dirty) {
-    m_proxies[slot].dirty = true;
-    m_dirty.push_back(slot);
+  if (!proxies_[slot].dirty) {
+    proxies_[slot].dirty = true;
+    dirty_.push_back(slot);
   }
 }
 
@@ -64,40 +64,40 @@ bool Broadphase::updateFatPairs(std::size_t limit) {
   // A pair of a dirty slot goes, as does one whose slot was emptied and filled again (its id
   // no longer matches).
   const auto stale = [&](const FatPair& f) {
-    const Proxy& p = m_proxies[f.proxyA];
-    const Proxy& q = m_proxies[f.proxyB];
+    const Proxy& p = proxies_[f.proxyA];
+    const Proxy& q = proxies_[f.proxyB];
     return p.dirty || q.dirty || !p.alive || !q.alive || p.id != f.a || q.id != f.b;
   };
-  m_fatPairs.erase(std::remove_if(m_fatPairs.begin(), m_fatPairs.end(), stale), m_fatPairs.end());
-  m_newPairs.clear();
-  for (const std::uint32_t i : m_dirty) {
-    const Proxy& p = m_proxies[i];
+  fatPairs_.erase(std::remove_if(fatPairs_.begin(), fatPairs_.end(), stale), fatPairs_.end());
+  newPairs_.clear();
+  for (const std::uint32_t i : dirty_) {
+    const Proxy& p = proxies_[i];
     if (!p.alive) {
       continue;
     }
-    for (std::uint32_t j = 0; j < m_proxies.size(); ++j) {
-      const Proxy& q = m_proxies[j];
+    for (std::uint32_t j = 0; j < proxies_.size(); ++j) {
+      const Proxy& q = proxies_[j];
       // Two dirty proxies meet once, from the lower slot.
       if (j == i || !q.alive || (q.dirty && j < i) || !p.fat.overlaps(q.fat) || !accepts(p, q)) {
         continue;
       }
-      if (m_fatPairs.size() + m_newPairs.size() == limit) {
+      if (fatPairs_.size() + newPairs_.size() == limit) {
         return false;
       }
       if (p.id < q.id) {
-        m_newPairs.push_back({p.id, q.id, i, j});
+        newPairs_.push_back({p.id, q.id, i, j});
       } else {
-        m_newPairs.push_back({q.id, p.id, j, i});
+        newPairs_.push_back({q.id, p.id, j, i});
       }
     }
   }
   const auto byIds = [](const FatPair& x, const FatPair& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   };
-  std::sort(m_newPairs.begin(), m_newPairs.end(), byIds);
-  const auto middle = static_cast<std::ptrdiff_t>(m_fatPairs.size());
-  m_fatPairs.insert(m_fatPairs.end(), m_newPairs.begin(), m_newPairs.end());
-  std::inplace_merge(m_fatPairs.begin(), m_fatPairs.begin() + middle, m_fatPairs.end(), byIds);
+  std::sort(newPairs_.begin(), newPairs_.end(), byIds);
+  const auto middle = static_cast<std::ptrdiff_t>(fatPairs_.size());
+  fatPairs_.insert(fatPairs_.end(), newPairs_.begin(), newPairs_.end());
+  std::inplace_merge(fatPairs_.begin(), fatPairs_.begin() + middle, fatPairs_.end(), byIds);
   return true;
 }
 
@@ -114,28 +114,28 @@ bool Broadphase::accepts(const Proxy& x, const Proxy& y) const {
 bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out) {
   out.clear();
   const auto boxOf = [&](std::uint32_t i) -> const Aabb& {
-    return useFat ? m_proxies[i].fat : m_proxies[i].box;
+    return useFat ? proxies_[i].fat : proxies_[i].box;
   };
-  m_order.clear();
-  for (std::uint32_t i = 0; i < m_proxies.size(); ++i) {
-    if (m_proxies[i].alive) {
-      m_order.push_back(i);
+  order_.clear();
+  for (std::uint32_t i = 0; i < proxies_.size(); ++i) {
+    if (proxies_[i].alive) {
+      order_.push_back(i);
     }
   }
   // Ties by id, so the order (and, at the limit, the pairs kept) depends on the boxes alone.
-  std::sort(m_order.begin(), m_order.end(), [&](std::uint32_t x, std::uint32_t y) {
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t x, std::uint32_t y) {
     const double mx = boxOf(x).min.x(), my = boxOf(y).min.x();
-    return mx != my ? mx < my : m_proxies[x].id < m_proxies[y].id;
+    return mx != my ? mx < my : proxies_[x].id < proxies_[y].id;
   });
-  for (std::size_t i = 0; i < m_order.size(); ++i) {
-    const Proxy& p = m_proxies[m_order[i]];
-    const Aabb& pb = boxOf(m_order[i]);
-    for (std::size_t j = i + 1; j < m_order.size(); ++j) {
-      const Aabb& qb = boxOf(m_order[j]);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const Proxy& p = proxies_[order_[i]];
+    const Aabb& pb = boxOf(order_[i]);
+    for (std::size_t j = i + 1; j < order_.size(); ++j) {
+      const Aabb& qb = boxOf(order_[j]);
       if (qb.min.x() > pb.max.x()) {
         break;
       }
-      const Proxy& q = m_proxies[m_order[j]];
+      const Proxy& q = proxies_[order_[j]];
       if (!pb.overlaps(qb) || !accepts(p, q)) {
         continue;
       }
@@ -143,9 +143,9 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
         return false;
       }
       if (p.id < q.id) {
-        out.push_back({p.id, q.id, m_order[i], m_order[j]});
+        out.push_back({p.id, q.id, order_[i], order_[j]});
       } else {
-        out.push_back({q.id, p.id, m_order[j], m_order[i]});
+        out.push_back({q.id, p.id, order_[j], order_[i]});
       }
     }
   }
@@ -156,26 +156,26 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
 
 bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   out.clear();
-  if (!m_dirty.empty()) {
+  if (!dirty_.empty()) {
     // Each dirty proxy is tested against every other: past an eighth of them a sweep is cheaper.
-    if (m_fatPairsValid && 8 * m_dirty.size() <= m_index.size()) {
-      m_fatPairsValid = updateFatPairs(limit);
+    if (fatPairsValid_ && 8 * dirty_.size() <= index_.size()) {
+      fatPairsValid_ = updateFatPairs(limit);
     } else {
-      m_fatPairsValid = false;
+      fatPairsValid_ = false;
     }
-    for (const std::uint32_t i : m_dirty) {
-      m_proxies[i].dirty = false;
+    for (const std::uint32_t i : dirty_) {
+      proxies_[i].dirty = false;
     }
-    m_dirty.clear();
+    dirty_.clear();
   }
-  if (!m_fatPairsValid) {
+  if (!fatPairsValid_) {
     // A fat set past the limit is not kept: the given boxes are swept directly until it fits.
-    m_fatPairsValid = sweep(true, limit, m_fatPairs);
+    fatPairsValid_ = sweep(true, limit, fatPairs_);
   }
-  if (m_fatPairsValid) {
-    for (const FatPair& f : m_fatPairs) {
-      const Proxy& p = m_proxies[f.proxyA];
-      const Proxy& q = m_proxies[f.proxyB];
+  if (fatPairsValid_) {
+    for (const FatPair& f : fatPairs_) {
+      const Proxy& p = proxies_[f.proxyA];
+      const Proxy& q = proxies_[f.proxyB];
       if (p.box.overlaps(q.box)) {
         out.push_back({f.a, f.b, p.collider, q.collider});
       }
@@ -191,7 +191,7 @@ bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
     });
   }
   for (const FatPair& f : tight) {
-    out.push_back({f.a, f.b, m_proxies[f.proxyA].collider, m_proxies[f.proxyB].collider});
+    out.push_back({f.a, f.b, proxies_[f.proxyA].collider, proxies_[f.proxyB].collider});
   }
   return !complete;
 }

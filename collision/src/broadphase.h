@@ -78,15 +78,15 @@ private:
   /// when that would pass `limit`.
   bool updateFatPairs(std::size_t limit);
 
-  std::vector<Proxy> m_proxies;
-  std::vector<std::uint32_t> m_free;
+  std::vector<Proxy> proxies_;
+  std::vector<std::uint32_t> free_;
   // Looked up by id only, never iterated, so its hash order cannot reach any output.
-  std::unordered_map<ColliderId, std::uint32_t> m_index;
-  std::vector<std::uint32_t> m_order;  // live proxies by fat box min x, reused between sweeps
-  std::vector<FatPair> m_fatPairs;     // sorted by (a, b)
-  std::vector<FatPair> m_newPairs;     // scratch for updateFatPairs
-  std::vector<std::uint32_t> m_dirty;  // slots with `dirty` set
-  bool m_fatPairsValid = false;
+  std::unordered_map<ColliderId, std::uint32_t> index_;
+  std::vector<std::uint32_t> order_;  // live proxies by fat box min x, reused between sweeps
+  std::vector<FatPair> fatPairs_;     // sorted by (a, b)
+  std::vector<FatPair> newPairs_;     // scratch for updateFatPairs
+  std::vector<std::uint32_t> dirty_;  // slots with `dirty` set
+  bool fatPairsValid_ = false;
 };
 
 }  // namespace tumble::collision::detail

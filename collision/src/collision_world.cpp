@@ -57,7 +57,7 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manif
 }  // namespace
 
 CollisionWorld::CollisionWorld(const CollisionSettings& settings)
-    : m_settings(settings), m_impl(std::make_unique<Impl>()) {
+    : settings_(settings), impl_(std::make_unique<Impl>()) {
   checkSettings(settings);
 }
 
@@ -65,28 +65,28 @@ CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::setSettings(const CollisionSettings& settings) {
   checkSettings(settings);
-  const bool marginChanged = settings.speculativeMargin != m_settings.speculativeMargin;
-  m_settings = settings;
+  const bool marginChanged = settings.speculativeMargin != settings_.speculativeMargin;
+  settings_ = settings;
   if (marginChanged) {
     // Cheap: a box that stays inside its fat box leaves the broadphase's pairs as they are.
-    for (const auto& [id, c] : m_impl->colliders) {
-      m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+    for (const auto& [id, c] : impl_->colliders) {
+      impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin));
     }
   }
 }
 
-void CollisionWorld::setThreads(int threads) { m_impl->workers.setThreads(threads); }
+void CollisionWorld::setThreads(int threads) { impl_->workers.setThreads(threads); }
 
-int CollisionWorld::threads() const { return m_impl->workers.threads(); }
+int CollisionWorld::threads() const { return impl_->workers.threads(); }
 
-std::size_t CollisionWorld::colliderCount() const { return m_impl->colliders.size(); }
+std::size_t CollisionWorld::colliderCount() const { return impl_->colliders.size(); }
 
-bool CollisionWorld::contains(ColliderId id) const { return m_impl->colliders.contains(id); }
+bool CollisionWorld::contains(ColliderId id) const { return impl_->colliders.contains(id); }
 
 ColliderId CollisionWorld::add(const ColliderDef& def) {
   // Ids are never reused: past the largest the counter would wrap to 0, then to live ids.
-  if (m_impl->nextId == std::numeric_limits<ColliderId>::max()) {
-    tumble::detail::throwField("collider id", m_impl->nextId, "every collider id has been issued");
+  if (impl_->nextId == std::numeric_limits<ColliderId>::max()) {
+    tumble::detail::throwField("collider id", impl_->nextId, "every collider id has been issued");
   }
   validate(def.shape, "collider.shape");
   Collider c;
@@ -98,45 +98,45 @@ ColliderId CollisionWorld::add(const ColliderDef& def) {
   c.isStatic = def.isStatic;
   c.group = def.group;
   c.mask = def.mask;
-  Impl::setShapeFields(c, m_impl->shapes);
-  const ColliderId id = m_impl->nextId;
-  const auto it = m_impl->colliders.emplace(id, std::move(c)).first;
+  Impl::setShapeFields(c, impl_->shapes);
+  const ColliderId id = impl_->nextId;
+  const auto it = impl_->colliders.emplace(id, std::move(c)).first;
   try {
-    m_impl->addProxy(id, it->second, m_settings.speculativeMargin);
+    impl_->addProxy(id, it->second, settings_.speculativeMargin);
   } catch (...) {
-    m_impl->colliders.erase(it);
+    impl_->colliders.erase(it);
     throw;
   }
-  ++m_impl->nextId;
+  ++impl_->nextId;
   return id;
 }
 
 void CollisionWorld::remove(ColliderId id) {
-  m_impl->find(id, "collider");
-  m_impl->broadphase.remove(id);
-  m_impl->colliders.erase(id);
+  impl_->find(id, "collider");
+  impl_->broadphase.remove(id);
+  impl_->colliders.erase(id);
 }
 
 void CollisionWorld::setSpeculativeMotion(ColliderId id, const Vec3& travel, double turn) {
-  Collider& c = m_impl->find(id, "collider");
+  Collider& c = impl_->find(id, "collider");
   detail::requireFinite(travel, "travel");
   detail::requireFinite(turn, "turn");
   detail::requireNonNegative(turn, "turn");
   c.travel = travel;
   c.turn = turn;
-  m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+  impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin));
 }
 
 void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
-  Collider& c = m_impl->find(id, "collider");
+  Collider& c = impl_->find(id, "collider");
   const Pose body = detail::checkedPose(bodyPose, "body_pose");
   c.place(body * c.localPose);
-  m_impl->broadphase.move(id, Impl::broadphaseBox(c, m_settings.speculativeMargin));
+  impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin));
 }
 
 Aabb CollisionWorld::worldAabb(ColliderId id) const {
-  auto it = m_impl->colliders.find(id);
-  if (it == m_impl->colliders.end()) {
+  auto it = impl_->colliders.find(id);
+  if (it == impl_->colliders.end()) {
     tumble::detail::throwField("collider", id, "no such collider");
   }
   return it->second.aabb;
@@ -146,18 +146,18 @@ Manifold* CollisionWorld::findManifold(ColliderId a, ColliderId b) {
   if (b < a) {
     std::swap(a, b);
   }
-  auto it = std::lower_bound(m_manifolds.begin(), m_manifolds.end(), std::pair{a, b},
+  auto it = std::lower_bound(manifolds_.begin(), manifolds_.end(), std::pair{a, b},
                              [](const Manifold& m, const std::pair<ColliderId, ColliderId>& key) {
                                return std::pair{m.a, m.b} < key;
                              });
-  return it != m_manifolds.end() && it->a == a && it->b == b ? &*it : nullptr;
+  return it != manifolds_.end() && it->a == a && it->b == b ? &*it : nullptr;
 }
 
 void CollisionWorld::update() {
-  Impl& impl = *m_impl;
-  m_budget = {};
+  Impl& impl = *impl_;
+  budget_ = {};
   // Sorted by (a, b) and filtered by owner, static and groups already.
-  m_budget.pairsLimited = impl.broadphase.pairs(kMaxCandidatePairs, impl.rawPairs);
+  budget_.pairsLimited = impl.broadphase.pairs(kMaxCandidatePairs, impl.rawPairs);
 
   // Each pair's manifold is worked out on its own, into its own slot, and the slots are read in
   // pair order afterwards, so the result cannot depend on the threads. The cache's refreshes
@@ -171,22 +171,22 @@ void CollisionWorld::update() {
   fresh.resize(pairCount);
   outcomes.resize(pairCount);
   misses.clear();
-  const double base = m_settings.speculativeMargin;
-  std::size_t old = 0;  // m_manifolds is sorted by (a, b) as rawPairs is: one merge walk
+  const double base = settings_.speculativeMargin;
+  std::size_t old = 0;  // manifolds_ is sorted by (a, b) as rawPairs is: one merge walk
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
     // The merge walks here and below rely on the broadphase's order.
     TUMBLE_ASSERT(i == 0 || std::pair{impl.rawPairs[i - 1].a, impl.rawPairs[i - 1].b} <
                                 std::pair{pair.a, pair.b});
-    while (old < m_manifolds.size() &&
-           std::pair{m_manifolds[old].a, m_manifolds[old].b} < std::pair{pair.a, pair.b}) {
+    while (old < manifolds_.size() &&
+           std::pair{manifolds_[old].a, manifolds_[old].b} < std::pair{pair.a, pair.b}) {
       ++old;
     }
     const bool known =
-        old < m_manifolds.size() && m_manifolds[old].a == pair.a && m_manifolds[old].b == pair.b;
+        old < manifolds_.size() && manifolds_[old].a == pair.a && manifolds_[old].b == pair.b;
     Manifold& out = fresh[i];
     const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
-    if (known && detail::refreshFromCache(m_manifolds[old], pair.colliderA->cache,
+    if (known && detail::refreshFromCache(manifolds_[old], pair.colliderA->cache,
                                           pair.colliderB->cache, margin, out)) {
       // The slots past the points are left as a freshly built manifold leaves them, so that a
       // saved state does not depend on what the storage held before.
@@ -204,22 +204,22 @@ void CollisionWorld::update() {
     }
   });
 
-  m_candidates.clear();
-  m_cacheStats = {};
+  candidates_.clear();
+  cacheStats_ = {};
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pairCount; ++i) {
     if (kept == kMaxManifolds) {
-      m_budget.manifoldsLimited = true;
+      budget_.manifoldsLimited = true;
       break;
     }
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
-    m_candidates.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
+    candidates_.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
     const PairOutcome outcome = outcomes[i];
-    if (outcome == PairOutcome::Reused) ++m_cacheStats.reused;
-    if (outcome == PairOutcome::Separated) ++m_cacheStats.separated;
-    if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++m_cacheStats.narrowphase;
+    if (outcome == PairOutcome::Reused) ++cacheStats_.reused;
+    if (outcome == PairOutcome::Separated) ++cacheStats_.separated;
+    if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++cacheStats_.narrowphase;
     if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
     TUMBLE_ASSERT(fresh[i].pointCount <= kMaxManifoldPoints);
     if (kept != i) fresh[kept] = fresh[i];
@@ -229,32 +229,32 @@ void CollisionWorld::update() {
   fresh.resize(kept);
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
-  m_begin.clear();
-  m_persist.clear();
-  m_end.clear();
+  begin_.clear();
+  persist_.clear();
+  end_.clear();
   auto key = [](const Manifold& m) { return std::pair{m.a, m.b}; };
   auto event = [](const Manifold& m) { return ContactPair{m.a, m.b, m.ownerA, m.ownerB}; };
   old = 0;
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     Manifold& m = fresh[i];
-    while (old < m_manifolds.size() && key(m_manifolds[old]) < key(m)) {
-      m_end.push_back(event(m_manifolds[old++]));
+    while (old < manifolds_.size() && key(manifolds_[old]) < key(m)) {
+      end_.push_back(event(manifolds_[old++]));
     }
-    if (old < m_manifolds.size() && key(m_manifolds[old]) == key(m)) {
+    if (old < manifolds_.size() && key(manifolds_[old]) == key(m)) {
       // A reused manifold's points are the old ones: refreshFromCache carried them over.
       if (!reused[i]) {
-        detail::matchManifold(m_manifolds[old], m, m_settings);
+        detail::matchManifold(manifolds_[old], m, settings_);
       }
       ++old;
-      m_persist.push_back(event(m));
+      persist_.push_back(event(m));
     } else {
-      m_begin.push_back(event(m));
+      begin_.push_back(event(m));
     }
   }
-  while (old < m_manifolds.size()) {
-    m_end.push_back(event(m_manifolds[old++]));
+  while (old < manifolds_.size()) {
+    end_.push_back(event(manifolds_[old++]));
   }
-  std::swap(m_manifolds, fresh);
+  std::swap(manifolds_, fresh);
 }
 
 std::optional<RayHit> CollisionWorld::rayCast(const Vec3& origin, const Vec3& direction,
@@ -265,7 +265,7 @@ std::optional<RayHit> CollisionWorld::rayCast(const Vec3& origin, const Vec3& di
   detail::requireNonNegative(maxDistance, "max_distance");
   const Vec3 unit = direction.normalized();
   std::optional<RayHit> nearest;
-  for (const auto& [id, c] : m_impl->colliders) {
+  for (const auto& [id, c] : impl_->colliders) {
     if ((c.group & mask) == 0 || !rayHitsAabb(c.aabb, origin, unit, maxDistance)) {
       continue;
     }

@@ -124,34 +124,34 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
 }  // namespace
 
 void CollisionWorld::saveContactState(ContactState& out) const {
-  out.settings = m_settings;
-  ::tumble::detail::reserveGrowing(out.manifolds, m_manifolds.size());
-  out.manifolds.assign(m_manifolds.begin(), m_manifolds.end());
-  out.candidates.assign(m_candidates.begin(), m_candidates.end());
-  out.beginEvents.assign(m_begin.begin(), m_begin.end());
-  out.persistEvents.assign(m_persist.begin(), m_persist.end());
-  out.endEvents.assign(m_end.begin(), m_end.end());
+  out.settings = settings_;
+  ::tumble::detail::reserveGrowing(out.manifolds, manifolds_.size());
+  out.manifolds.assign(manifolds_.begin(), manifolds_.end());
+  out.candidates.assign(candidates_.begin(), candidates_.end());
+  out.beginEvents.assign(begin_.begin(), begin_.end());
+  out.persistEvents.assign(persist_.begin(), persist_.end());
+  out.endEvents.assign(end_.begin(), end_.end());
 }
 
 void CollisionWorld::restoreContactState(const ContactState& state) {
-  const Impl& impl = *m_impl;
+  const Impl& impl = *impl_;
   checkContactState(state, impl.nextId, [&impl](ColliderId id) -> const std::uint64_t* {
     auto it = impl.colliders.find(id);
     return it == impl.colliders.end() ? nullptr : &it->second.owner;
   });
   setSettings(state.settings);  // moves the broadphase boxes back if the margin changed
-  m_manifolds.assign(state.manifolds.begin(), state.manifolds.end());
-  m_candidates.assign(state.candidates.begin(), state.candidates.end());
-  m_begin.assign(state.beginEvents.begin(), state.beginEvents.end());
-  m_persist.assign(state.persistEvents.begin(), state.persistEvents.end());
-  m_end.assign(state.endEvents.begin(), state.endEvents.end());
+  manifolds_.assign(state.manifolds.begin(), state.manifolds.end());
+  candidates_.assign(state.candidates.begin(), state.candidates.end());
+  begin_.assign(state.beginEvents.begin(), state.beginEvents.end());
+  persist_.assign(state.persistEvents.begin(), state.persistEvents.end());
+  end_.assign(state.endEvents.begin(), state.endEvents.end());
 }
 
 CollisionState CollisionWorld::exportState() const {
   CollisionState state;
-  state.nextId = m_impl->nextId;
-  state.colliders.reserve(m_impl->colliders.size());
-  for (const auto& [id, c] : m_impl->colliders) {
+  state.nextId = impl_->nextId;
+  state.colliders.reserve(impl_->colliders.size());
+  for (const auto& [id, c] : impl_->colliders) {
     state.colliders.push_back(
         {id, c.shape, c.localPose, c.worldPose, c.owner, c.isStatic, c.group, c.mask});
   }
@@ -208,13 +208,13 @@ void CollisionWorld::importState(const CollisionState& state) {
   std::vector<ContactPair> persist(state.contacts.persistEvents);
   std::vector<ContactPair> end(state.contacts.endEvents);
 
-  m_impl.swap(fresh);
-  m_settings = state.contacts.settings;
-  m_manifolds.swap(manifolds);
-  m_candidates.swap(candidates);
-  m_begin.swap(begin);
-  m_persist.swap(persist);
-  m_end.swap(end);
+  impl_.swap(fresh);
+  settings_ = state.contacts.settings;
+  manifolds_.swap(manifolds);
+  candidates_.swap(candidates);
+  begin_.swap(begin);
+  persist_.swap(persist);
+  end_.swap(end);
 }
 
 }  // namespace tumble::collision

@@ -72,7 +72,7 @@ FclShapePtr makeFclShape(const Shape& shape) { return makeFclShape(fclGeometryKe
 
 FclShapePtr FclShapeCache::get(const Shape& shape) {
   const FclGeometryKey key = fclGeometryKey(shape);
-  auto [it, inserted] = m_shapes.try_emplace(key);
+  auto [it, inserted] = shapes_.try_emplace(key);
   if (inserted) {
     it->second = makeFclShape(key);
   }

@@ -30,7 +30,7 @@ public:
   FclShapePtr get(const Shape& shape);
 
 private:
-  std::map<FclGeometryKey, FclShapePtr> m_shapes;
+  std::map<FclGeometryKey, FclShapePtr> shapes_;
 };
 
 /// FCL's answer for one pair, turned into Tumble's convention.

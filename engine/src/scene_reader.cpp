@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>

@@ -130,7 +130,7 @@ Json bodyJson(const BodyDef& def, const std::string& path) {
   const BodyDef d;
   Json body = Json::object();
   body["name"] = def.name;
-  body["type"] = bodyTypeName(def.type);
+  body["type"] = nameOf(def.type);
   body["shape"] = shapeJson(def, path);
   if (def.mass) body["mass"] = *def.mass;
   if (def.density) body["density"] = *def.density;

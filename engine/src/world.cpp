@@ -137,6 +137,17 @@ void accumulate(Vec3& accumulator, const Vec3& increment, const char* field) {
   accumulator = sum;
 }
 
+// Adds a linear and an angular increment together: if either sum would overflow, neither changes,
+// so a refused call leaves the body as it was.
+void accumulatePair(Vec3& linear, Vec3& angular, const Vec3& linearIncrement,
+                    const Vec3& angularIncrement, const char* field) {
+  Vec3 newLinear = linear, newAngular = angular;
+  accumulate(newLinear, linearIncrement, field);
+  accumulate(newAngular, angularIncrement, field);
+  linear = newLinear;
+  angular = newAngular;
+}
+
 }  // namespace
 
 void World::addForce(BodyId id, const Vec3& force) {
@@ -152,11 +163,7 @@ void World::addForceAtPosition(BodyId id, const Vec3& force, const Vec3& worldPo
   requireFinite(worldPoint, "position");
   Body& b = mutableBody(id);
   if (!b.isDynamic()) return;
-  Vec3 newForce = b.force_, newTorque = b.torque_;
-  accumulate(newForce, force, "force");
-  accumulate(newTorque, (worldPoint - b.position_).cross(force), "force");
-  b.force_ = newForce;
-  b.torque_ = newTorque;
+  accumulatePair(b.force_, b.torque_, force, (worldPoint - b.position_).cross(force), "force");
   if (!force.isZero(0.0)) wakeBody(b);
 }
 
@@ -190,12 +197,8 @@ void World::applyImpulseAtPosition(BodyId id, const Vec3& impulse, const Vec3& w
   requireFinite(worldPoint, "position");
   Body& b = mutableBody(id);
   if (!b.isDynamic()) return;
-  Vec3 linear = b.linearVelocity_, angular = b.angularVelocity_;
-  accumulate(linear, b.inverseMass_ * impulse, "impulse");
-  accumulate(angular, b.inverseInertiaWorld_ * (worldPoint - b.position_).cross(impulse),
-             "impulse");
-  b.linearVelocity_ = linear;
-  b.angularVelocity_ = angular;
+  accumulatePair(b.linearVelocity_, b.angularVelocity_, b.inverseMass_ * impulse,
+                 b.inverseInertiaWorld_ * (worldPoint - b.position_).cross(impulse), "impulse");
   if (!impulse.isZero(0.0)) wakeBody(b);
 }
 

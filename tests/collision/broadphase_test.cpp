@@ -80,7 +80,7 @@ std::set<std::pair<ColliderId, ColliderId>> bruteForce(
 
 class Scene {
 public:
-  explicit Scene(unsigned seed) : m_rng(seed) {}
+  explicit Scene(unsigned seed) : rng_(seed) {}
 
   Shape randomShape() {
     switch (pick(3)) {
@@ -106,13 +106,13 @@ public:
     b.worldPose = b.def.bodyPose * b.def.localPose;
     return b;
   }
-  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(m_rng); }
+  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(m_rng);
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
   }
 
 private:
-  std::mt19937 m_rng;
+  std::mt19937 rng_;
 };
 
 void expectSamePairs(const CollisionWorld& world,

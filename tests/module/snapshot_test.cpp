@@ -19,6 +19,7 @@
 #include "support/bodies.h"
 #include "support/expect_error.h"
 #include "support/world_fingerprint.h"
+#include "tumble/enum_names.h"
 #include "tumble/scene.h"
 #include "tumble/snapshot.h"
 #include "tumble/world.h"
@@ -238,7 +239,7 @@ TEST(ModuleSnapshot, EverySolverVariantContinuesBitIdentically) {
       run(*world, 1.0 / 60.0, 25);
       run(restored, 1.0 / 60.0, 25);
       EXPECT_TRUE(sameWorld(restored, *world))
-          << solverName(variant) << ", " << iterations << " iterations";
+          << nameOf(variant) << ", " << iterations << " iterations";
     }
   }
 }

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -88,28 +87,7 @@ std::string toJson(const Scene& scene);
 /// Writes `toJson(scene)` to `file`; throws tumble::Error if it cannot.
 void saveScene(const Scene& scene, const std::filesystem::path& file);
 
-// The names the scene format and the command line use for settings ("symplectic2", "soft_step").
-// Each *FromName reads back exactly what its *Name writes, and is empty for any other text.
-
-/// "tutorial", "implicit_gyroscopic", "symplectic2" or "symplectic4".
-std::string_view integratorName(AngularIntegrator integrator);
-/// The integrator `integratorName` spells as `name`; empty for an unknown name.
-std::optional<AngularIntegrator> integratorFromName(std::string_view name);
-/// "sequential_impulse" or "soft_step".
-std::string_view solverName(ContactSolver solver);
-/// The solver `solverName` spells as `name`; empty for an unknown name.
-std::optional<ContactSolver> solverFromName(std::string_view name);
-/// "exponential_map" or "tutorial".
-std::string_view rotationUpdateName(RotationUpdate update);
-/// The update `rotationUpdateName` spells as `name`; empty for an unknown name.
-std::optional<RotationUpdate> rotationUpdateFromName(std::string_view name);
-/// "exponential" or "per_frame".
-std::string_view dampingModelName(DampingModel model);
-/// The model `dampingModelName` spells as `name`; empty for an unknown name.
-std::optional<DampingModel> dampingModelFromName(std::string_view name);
-/// "static", "kinematic" or "dynamic".
-std::string_view bodyTypeName(BodyType type);
-/// The body type `bodyTypeName` spells as `name`; empty for an unknown name.
-std::optional<BodyType> bodyTypeFromName(std::string_view name);
+// The names the scene format and the command line use for enumerated settings ("symplectic2",
+// "soft_step") are `nameOf` and `enumFromName` in tumble/enum_names.h.
 
 }  // namespace tumble

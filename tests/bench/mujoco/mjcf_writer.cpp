@@ -15,41 +15,41 @@ constexpr const char* kSpinAndRoll = "0.005 0.0001";
 
 class MjcfStream {
 public:
-  MjcfStream() { m_out.precision(17); }  // doubles survive the text round trip exactly
+  MjcfStream() { out_.precision(17); }  // doubles survive the text round trip exactly
 
   MjcfStream& operator<<(const std::string& text) {
-    m_out << text;
+    out_ << text;
     return *this;
   }
   MjcfStream& operator<<(const char* text) {
-    m_out << text;
+    out_ << text;
     return *this;
   }
   MjcfStream& operator<<(char c) {
-    m_out << c;
+    out_ << c;
     return *this;
   }
   MjcfStream& operator<<(double value) {
-    m_out << value;
+    out_ << value;
     return *this;
   }
   MjcfStream& operator<<(int value) {
-    m_out << value;
+    out_ << value;
     return *this;
   }
   MjcfStream& operator<<(const Eigen::Vector3d& v) {
-    m_out << v.x() << ' ' << v.y() << ' ' << v.z();
+    out_ << v.x() << ' ' << v.y() << ' ' << v.z();
     return *this;
   }
   /// MuJoCo writes quaternions w first.
   MjcfStream& operator<<(const Eigen::Quaterniond& q) {
-    m_out << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+    out_ << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
     return *this;
   }
-  std::string str() const { return m_out.str(); }
+  std::string str() const { return out_.str(); }
 
 private:
-  std::ostringstream m_out;
+  std::ostringstream out_;
 };
 
 using ConeKey = std::pair<double, double>;  // radius, height

@@ -134,14 +134,14 @@ private:
   StepOutcome tryStep();
   void remakeDataFromSavedState();
 
-  ModelPtr m_model;
-  DataPtr m_data;
-  std::vector<BodySpec> m_bodies;
-  std::vector<JointAddress> m_joints;
+  ModelPtr model_;
+  DataPtr data_;
+  std::vector<BodySpec> bodies_;
+  std::vector<JointAddress> joints_;
   // The state before the current step, to redo a step whose contacts did not fit.
-  std::vector<mjtNum> m_savedQpos, m_savedQvel, m_savedWarmstart;
-  mjtNum m_savedTime = 0.0;
-  int m_rowsNeeded = 0;  // when the rows last ran out
+  std::vector<mjtNum> savedQpos_, savedQvel_, savedWarmstart_;
+  mjtNum savedTime_ = 0.0;
+  int rowsNeeded_ = 0;  // when the rows last ran out
 };
 
 std::string MujocoAdapter::substitutions(const SceneSpec& scene) const {
@@ -188,10 +188,10 @@ std::string MujocoAdapter::substitutions(const SceneSpec& scene) const {
 
 void MujocoAdapter::build(const SceneSpec& scene, const std::string& preset, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("mujoco adapter: dt must be positive");
-  m_data.reset();
-  m_model.reset();
-  m_bodies.clear();
-  m_joints.clear();
+  data_.reset();
+  model_.reset();
+  bodies_.clear();
+  joints_.clear();
 
   const ContactMaterials materials = mujoco::assignContactMaterials(scene);
   ModelPtr model = loadModel(mujoco::writeMjcf(scene, materials, dt));
@@ -214,14 +214,14 @@ void MujocoAdapter::build(const SceneSpec& scene, const std::string& preset, dou
   if (!data)
     throw std::runtime_error("mujoco adapter: mjData does not fit MuJoCo 2.2's 2 GB buffer");
 
-  m_bodies = scene.bodies;
-  m_joints.assign(scene.bodies.size(), JointAddress{});
+  bodies_ = scene.bodies;
+  joints_.assign(scene.bodies.size(), JointAddress{});
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const BodySpec& body = scene.bodies[i];
     if (body.mass == 0.0) continue;
     const int bodyId = mj_name2id(model.get(), mjOBJ_BODY, ("b" + std::to_string(i)).c_str());
     const int joint = model->body_jntadr[bodyId];
-    JointAddress& address = m_joints[i];
+    JointAddress& address = joints_[i];
     address.qpos = model->jnt_qposadr[joint];
     address.qvel = model->jnt_dofadr[joint];
     // Exact doubles, rather than the text round trip of qpos0.
@@ -240,85 +240,85 @@ void MujocoAdapter::build(const SceneSpec& scene, const std::string& preset, dou
       qvel[3 + axis] = angularBody[axis];
     }
   }
-  m_savedQpos.resize(model->nq);
-  m_savedQvel.resize(model->nv);
-  m_savedWarmstart.resize(model->nv);
-  m_model = std::move(model);
-  m_data = std::move(data);
+  savedQpos_.resize(model->nq);
+  savedQvel_.resize(model->nv);
+  savedWarmstart_.resize(model->nv);
+  model_ = std::move(model);
+  data_ = std::move(data);
 }
 
 MujocoAdapter::StepOutcome MujocoAdapter::tryStep() {
   try {
-    mj_step(m_model.get(), m_data.get());
+    mj_step(model_.get(), data_.get());
   } catch (const MujocoError& error) {
     if (!isStackOverflow(error)) throw;
     return StepOutcome::StackFull;
   }
-  if (m_data->warning[mjWARN_CONTACTFULL].number > 0) return StepOutcome::ContactsFull;
-  if (m_data->warning[mjWARN_CNSTRFULL].number > 0) {
+  if (data_->warning[mjWARN_CONTACTFULL].number > 0) return StepOutcome::ContactsFull;
+  if (data_->warning[mjWARN_CNSTRFULL].number > 0) {
     // MuJoCo reports only the rows it had; the contacts found bound the rows they need.
-    m_rowsNeeded = kRowsPerContact * m_data->ncon;
+    rowsNeeded_ = kRowsPerContact * data_->ncon;
     return StepOutcome::RowsFull;
   }
   return StepOutcome::Done;
 }
 
 void MujocoAdapter::remakeDataFromSavedState() {
-  DataPtr grown(mj_makeData(m_model.get()));
+  DataPtr grown(mj_makeData(model_.get()));
   if (!grown)
-    throw std::runtime_error("mujoco adapter: the scene needs " + std::to_string(m_model->njmax) +
+    throw std::runtime_error("mujoco adapter: the scene needs " + std::to_string(model_->njmax) +
                              " constraint rows, beyond MuJoCo 2.2's 2 GB mjData buffer");
-  std::copy(m_savedQpos.begin(), m_savedQpos.end(), grown->qpos);
-  std::copy(m_savedQvel.begin(), m_savedQvel.end(), grown->qvel);
-  std::copy(m_savedWarmstart.begin(), m_savedWarmstart.end(), grown->qacc_warmstart);
-  grown->time = m_savedTime;
-  m_data = std::move(grown);
+  std::copy(savedQpos_.begin(), savedQpos_.end(), grown->qpos);
+  std::copy(savedQvel_.begin(), savedQvel_.end(), grown->qvel);
+  std::copy(savedWarmstart_.begin(), savedWarmstart_.end(), grown->qacc_warmstart);
+  grown->time = savedTime_;
+  data_ = std::move(grown);
 }
 
 void MujocoAdapter::step() {
-  if (!m_data) throw std::logic_error("mujoco adapter: step() before build()");
-  std::copy(m_data->qpos, m_data->qpos + m_model->nq, m_savedQpos.begin());
-  std::copy(m_data->qvel, m_data->qvel + m_model->nv, m_savedQvel.begin());
-  std::copy(m_data->qacc_warmstart, m_data->qacc_warmstart + m_model->nv, m_savedWarmstart.begin());
-  m_savedTime = m_data->time;
+  if (!data_) throw std::logic_error("mujoco adapter: step() before build()");
+  std::copy(data_->qpos, data_->qpos + model_->nq, savedQpos_.begin());
+  std::copy(data_->qvel, data_->qvel + model_->nv, savedQvel_.begin());
+  std::copy(data_->qacc_warmstart, data_->qacc_warmstart + model_->nv, savedWarmstart_.begin());
+  savedTime_ = data_->time;
   for (StepOutcome outcome = tryStep(); outcome != StepOutcome::Done; outcome = tryStep()) {
     if (outcome == StepOutcome::ContactsFull) {
-      m_model->nconmax *= 2;
+      model_->nconmax *= 2;
     } else if (outcome == StepOutcome::RowsFull) {
       // Rows grow on their own, and only as far as the contacts ask (with a margin while it
       // fits): efc_AR costs njmax^2.
       const int roomy =
-          std::min(m_rowsNeeded + m_rowsNeeded / 2, rowsWithin(kLargestBufferBytes, m_model->nv));
-      m_model->njmax = std::max({m_model->njmax + 1, m_rowsNeeded, roomy});
+          std::min(rowsNeeded_ + rowsNeeded_ / 2, rowsWithin(kLargestBufferBytes, model_->nv));
+      model_->njmax = std::max({model_->njmax + 1, rowsNeeded_, roomy});
     } else {
-      if (m_model->nstack >= kMaxStack)
+      if (model_->nstack >= kMaxStack)
         throw std::runtime_error("mujoco adapter: MuJoCo's stack is full at its largest size");
-      m_model->nstack = static_cast<int>(std::min<long>(2L * m_model->nstack, kMaxStack));
+      model_->nstack = static_cast<int>(std::min<long>(2L * model_->nstack, kMaxStack));
     }
     remakeDataFromSavedState();
   }
   // MuJoCo answers a non-finite state by resetting the whole scene to its initial one, which
   // would pass for a valid (and wrong) result.
-  if (m_data->warning[mjWARN_BADQACC].number > 0 || m_data->warning[mjWARN_BADQPOS].number > 0 ||
-      m_data->warning[mjWARN_BADQVEL].number > 0)
+  if (data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_BADQPOS].number > 0 ||
+      data_->warning[mjWARN_BADQVEL].number > 0)
     throw std::runtime_error("mujoco adapter: the simulation diverged and MuJoCo reset it");
 }
 
 void MujocoAdapter::readStates(std::vector<BodyState>& out) const {
-  if (!m_data) throw std::logic_error("mujoco adapter: readStates() before build()");
-  out.resize(m_bodies.size());
-  for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+  if (!data_) throw std::logic_error("mujoco adapter: readStates() before build()");
+  out.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
     BodyState& state = out[i];
-    const JointAddress& address = m_joints[i];
+    const JointAddress& address = joints_[i];
     if (address.qpos < 0) {
-      state.position = m_bodies[i].position;
-      state.orientation = m_bodies[i].orientation;
+      state.position = bodies_[i].position;
+      state.orientation = bodies_[i].orientation;
       state.linearVelocity.setZero();
       state.angularVelocity.setZero();
       continue;
     }
-    const mjtNum* qpos = m_data->qpos + address.qpos;
-    const mjtNum* qvel = m_data->qvel + address.qvel;
+    const mjtNum* qpos = data_->qpos + address.qpos;
+    const mjtNum* qvel = data_->qvel + address.qvel;
     state.position = Eigen::Vector3d(qpos[0], qpos[1], qpos[2]);
     state.orientation = Eigen::Quaterniond(qpos[3], qpos[4], qpos[5], qpos[6]);
     state.linearVelocity = Eigen::Vector3d(qvel[0], qvel[1], qvel[2]);

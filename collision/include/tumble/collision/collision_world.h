@@ -85,7 +85,7 @@ public:
   CollisionWorld& operator=(const CollisionWorld&) = delete;  ///< owns FCL objects: not copyable
 
   /// The margin (m) and matching tolerances (m, rad) in use.
-  const CollisionSettings& settings() const { return m_settings; }
+  const CollisionSettings& settings() const { return settings_; }
   /// Throws tumble::Error naming the field on a negative or non-finite value.
   void setSettings(const CollisionSettings& settings);
 
@@ -121,25 +121,25 @@ public:
   /// kMaxCandidatePairs and kMaxManifolds.
   void update();
   /// Which budgets the last update() reached.
-  const UpdateBudget& budget() const { return m_budget; }
+  const UpdateBudget& budget() const { return budget_; }
   /// How many of the last update()'s manifolds were reused rather than built.
-  const PairCacheStats& pairCacheStats() const { return m_cacheStats; }
+  const PairCacheStats& pairCacheStats() const { return cacheStats_; }
 
   /// Sorted by (a, b). The solver may write the impulses of the points back.
-  const std::vector<Manifold>& manifolds() const { return m_manifolds; }
+  const std::vector<Manifold>& manifolds() const { return manifolds_; }
   /// The same manifolds, for the solver to store its accumulated impulses (N s) in.
-  std::vector<Manifold>& manifolds() { return m_manifolds; }
+  std::vector<Manifold>& manifolds() { return manifolds_; }
   /// The manifold for the pair, or null; a and b in either order.
   Manifold* findManifold(ColliderId a, ColliderId b);
 
   /// The pairs whose margin-inflated AABBs overlap after filtering, sorted, from the last update().
-  const std::vector<ContactPair>& candidatePairs() const { return m_candidates; }
+  const std::vector<ContactPair>& candidatePairs() const { return candidates_; }
   /// Pairs whose manifold started, went on, or ended in the last update(), each sorted.
-  const std::vector<ContactPair>& beginEvents() const { return m_begin; }
+  const std::vector<ContactPair>& beginEvents() const { return begin_; }
   /// Pairs whose manifold went on through the last update(), sorted.
-  const std::vector<ContactPair>& persistEvents() const { return m_persist; }
+  const std::vector<ContactPair>& persistEvents() const { return persist_; }
   /// Pairs whose manifold ended in the last update() (separated or removed), sorted.
-  const std::vector<ContactPair>& endEvents() const { return m_end; }
+  const std::vector<ContactPair>& endEvents() const { return end_; }
 
   /// The nearest hit within maxDistance among colliders whose group shares a bit with `mask`.
   /// Throws on a non-finite origin or a zero or non-finite direction or distance.
@@ -164,13 +164,13 @@ public:
 private:
   struct Impl;  // colliders and the FCL-backed broadphase, kept out of this header
 
-  CollisionSettings m_settings;
-  std::unique_ptr<Impl> m_impl;
-  std::vector<ContactPair> m_candidates;
-  std::vector<Manifold> m_manifolds;
-  std::vector<ContactPair> m_begin, m_persist, m_end;
-  UpdateBudget m_budget;
-  PairCacheStats m_cacheStats;
+  CollisionSettings settings_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<ContactPair> candidates_;
+  std::vector<Manifold> manifolds_;
+  std::vector<ContactPair> begin_, persist_, end_;
+  UpdateBudget budget_;
+  PairCacheStats cacheStats_;
 };
 
 }  // namespace tumble::collision
