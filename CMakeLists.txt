@@ -10,6 +10,7 @@ option(TUMBLE_BUILD_TESTS "Build Tumble's test suites" ${PROJECT_IS_TOP_LEVEL})
 option(TUMBLE_BUILD_DEMOS "Build Tumble's demo programs" ${PROJECT_IS_TOP_LEVEL})
 option(TUMBLE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench), with the peer engines found" ${PROJECT_IS_TOP_LEVEL})
 option(TUMBLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TUMBLE_PRECOMPILE_HEADERS "Precompile the headers most sources include (Eigen, GoogleTest)" ON)
 option(TUMBLE_INSTALL "Generate install rules and the tumble CMake package" ${PROJECT_IS_TOP_LEVEL})
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -32,6 +33,18 @@ if(TUMBLE_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(tumble_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Eigen, and GoogleTest in the tests, are most of a source's compile time: about 3 of the 4 s a
+# test source takes at -O2. Each target with several sources compiles them once, into a
+# precompiled header. ccache cannot cache a source built with one, so a build that relies on
+# ccache may turn TUMBLE_PRECOMPILE_HEADERS off.
+function(tumble_precompile_headers target)
+  if(TUMBLE_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+    # A precompiled header the compiler finds unusable would otherwise be skipped without a word.
+    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Winvalid-pch>)
+  endif()
+endfunction()
 
 add_subdirectory(collision)
 add_subdirectory(engine)

@@ -21,6 +21,7 @@ add_library(tumble_collision
   src/workers.cpp
 )
 add_library(tumble::collision ALIAS tumble_collision)
+tumble_precompile_headers(tumble_collision <tumble/collision/collision_world.h>)
 # Headers Tumble's own libraries share but callers never see (tumble/internal/*.h): the argument
 # checks both word their errors with. Not installed, and linked through BUILD_INTERFACE only.
 add_library(tumble_internal INTERFACE)

@@ -24,6 +24,7 @@ add_executable(tumble
 )
 target_link_libraries(tumble PRIVATE tumble::engine tumble_scene_catalog tumble_command_line
   tumble_options)
+tumble_precompile_headers(tumble <tumble/world.h>)
 # Built-in scenes are read from the source tree, so an edited .json runs without a rebuild.
 target_compile_definitions(tumble PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
@@ -86,6 +87,7 @@ add_library(tumble_render STATIC
 target_link_libraries(tumble_render
   PUBLIC tumble::engine glfw OpenGL::GL
   PRIVATE tumble_options PNG::PNG)
+tumble_precompile_headers(tumble_render <tumble/world.h>)
 target_link_libraries(tumble PRIVATE tumble_render)
 
 # The ImGui backends are third-party code: built without Tumble's warning flags.
@@ -111,3 +113,4 @@ add_executable(tumble-viewer
 target_link_libraries(tumble-viewer PRIVATE tumble_render tumble_imgui_backends tumble_scene_catalog
   tumble_command_line tumble_options)
 target_compile_definitions(tumble-viewer PRIVATE TUMBLE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+tumble_precompile_headers(tumble-viewer <tumble/world.h>)

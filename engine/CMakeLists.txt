@@ -17,6 +17,7 @@ add_library(tumble_engine
   src/world_sleep.cpp
 )
 add_library(tumble::engine ALIAS tumble_engine)
+tumble_precompile_headers(tumble_engine <tumble/world.h>)
 set_target_properties(tumble_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME tumble_engine)
 target_include_directories(tumble_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -10,5 +10,6 @@ add_library(tumble_scene_catalog STATIC
   rotation_scenes.cpp
   pile_scenes.cpp
 )
+tumble_precompile_headers(tumble_scene_catalog <tumble/world.h>)
 target_include_directories(tumble_scene_catalog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tumble_scene_catalog PUBLIC tumble::engine PRIVATE tumble_options)

@@ -12,4 +12,7 @@ add_executable(tumble_collision_tests
 )
 target_link_libraries(tumble_collision_tests PRIVATE tumble::collision tumble_options GTest::gtest_main)
 target_include_directories(tumble_collision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The collision suite builds without the engine, so it has a precompiled header of its own.
+tumble_precompile_headers(tumble_collision_tests <gtest/gtest.h>
+  <tumble/collision/collision_world.h>)
 gtest_discover_tests(tumble_collision_tests DISCOVERY_TIMEOUT 60)
