@@ -18,18 +18,44 @@ add_library(bench_common INTERFACE)
 target_include_directories(bench_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(bench_common INTERFACE Eigen3::Eigen tumble_scene_catalog tumble_options)
 
+# A peer is a folder tests/bench/<peer> whose CMakeLists.txt defines bench_<peer> (its adapter,
+# with bench::make<Peer>Adapter()) when the engine is found, and may define bench_<peer>_checks
+# (bench_smoke's checks of that adapter, with bench::<peer>Checks()). Adding one is its folder and
+# its name here. The list of what was built is written into C++ by configure_file rather than left
+# to static registrar objects: a registrar in a static library that nothing references is dropped
+# by the linker, and the order in which registrars run is unspecified; a generated call references
+# each factory, so the peers' libraries stay plain static ones and the order is this list's.
 set(TUMBLE_BENCH_PEERS "")
+set(TUMBLE_BENCH_PEER_CHECKS "")
+set(TUMBLE_BENCH_ADAPTER_DECLARATIONS "")
+set(TUMBLE_BENCH_ADAPTER_CALLS "")
+set(TUMBLE_BENCH_CHECKS_DECLARATIONS "")
+set(TUMBLE_BENCH_CHECKS_ENTRIES "")
 foreach(peer bullet ode mujoco)
   add_subdirectory(${peer})
   if(TARGET bench_${peer})
     list(APPEND TUMBLE_BENCH_PEERS bench_${peer})
+    string(SUBSTRING ${peer} 0 1 _initial)
+    string(SUBSTRING ${peer} 1 -1 _rest)
+    string(TOUPPER ${_initial} _initial)
+    set(_factory make${_initial}${_rest}Adapter)
+    string(APPEND TUMBLE_BENCH_ADAPTER_DECLARATIONS
+      "std::unique_ptr<EngineAdapter> ${_factory}();\n")
+    string(APPEND TUMBLE_BENCH_ADAPTER_CALLS "  adapters.push_back(${_factory}());\n")
+  endif()
+  if(TARGET bench_${peer}_checks)
+    list(APPEND TUMBLE_BENCH_PEER_CHECKS bench_${peer}_checks)
+    string(APPEND TUMBLE_BENCH_CHECKS_DECLARATIONS "smoke::EngineChecks ${peer}Checks();\n")
+    string(APPEND TUMBLE_BENCH_CHECKS_ENTRIES "  checks.emplace(\"${peer}\", ${peer}Checks());\n")
   endif()
 endforeach()
+configure_file(common/adapters.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/adapters.cpp @ONLY)
+configure_file(harness/smoke_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/smoke_registry.cpp @ONLY)
 
 # The adapters, the catalogue's scenes as specs, and one run of a scene: shared by the benchmark
 # and its smoke program.
 add_library(bench_harness STATIC
-  common/adapters.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/adapters.cpp
   tumble/tumble_adapter.cpp
   tumble/tumble_presets.cpp
   harness/bench_scene.cpp
@@ -46,7 +72,15 @@ add_executable(tumble_bench
   harness/main.cpp)
 target_link_libraries(tumble_bench PRIVATE bench_harness)
 
-# Every adapter over the catalogue's analytic meters, against each scene's peer tolerance; run by
-# hand, not by ctest.
-add_executable(bench_smoke harness/smoke.cpp)
-target_link_libraries(bench_smoke PRIVATE bench_harness)
+# The checks every adapter runs, and what the peers' own checks are made of.
+add_library(bench_smoke_checks STATIC
+  harness/smoke_check.cpp
+  harness/common_checks.cpp)
+target_include_directories(bench_smoke_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+target_link_libraries(bench_smoke_checks PUBLIC bench_common)
+
+# Every adapter over small scenes with analytic answers and over the catalogue's analytic meters,
+# against each scene's peer tolerance; run by hand, not by ctest.
+add_executable(bench_smoke harness/smoke.cpp ${CMAKE_CURRENT_BINARY_DIR}/smoke_registry.cpp)
+target_link_libraries(bench_smoke PRIVATE bench_harness bench_smoke_checks
+  ${TUMBLE_BENCH_PEER_CHECKS})

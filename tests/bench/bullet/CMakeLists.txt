@@ -21,12 +21,12 @@ add_library(bench_bullet STATIC
   bullet_shapes.cpp
   bullet_world.cpp)
 target_include_directories(bench_bullet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(bench_bullet PUBLIC TUMBLE_BENCH_HAVE_BULLET)
 # An imported target's include directories are SYSTEM, so Bullet's warnings stay out of ours; its
 # BT_USE_DOUBLE_PRECISION travels with it to every file that includes Bullet.
 target_link_libraries(bench_bullet PUBLIC bench_common PRIVATE PkgConfig::TUMBLE_BENCH_BULLET)
 
-# Prints the adapter's results beside analytic answers; run by hand, not by ctest.
-add_executable(bench_bullet_smoke bullet_smoke.cpp)
-target_include_directories(bench_bullet_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bench_bullet_smoke PRIVATE bench_bullet PkgConfig::TUMBLE_BENCH_BULLET)
+# bench_smoke's checks of this adapter's collision margins.
+add_library(bench_bullet_checks STATIC bullet_checks.cpp)
+target_include_directories(bench_bullet_checks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_bullet_checks PRIVATE bench_smoke_checks bench_bullet
+  PkgConfig::TUMBLE_BENCH_BULLET)

@@ -46,15 +46,8 @@ public:
 };
 
 std::unique_ptr<EngineAdapter> makeTumbleAdapter();
-#ifdef TUMBLE_BENCH_HAVE_BULLET
-std::unique_ptr<EngineAdapter> makeBulletAdapter();
-#endif
-#ifdef TUMBLE_BENCH_HAVE_ODE
-std::unique_ptr<EngineAdapter> makeOdeAdapter();
-#endif
-#ifdef TUMBLE_BENCH_HAVE_MUJOCO
-std::unique_ptr<EngineAdapter> makeMujocoAdapter();
-#endif
+// A peer in folder tests/bench/<peer> defines bench::make<Peer>Adapter() (makeBulletAdapter,
+// makeOdeAdapter, ...); the build lists those it found in makeAdapters (adapters.cpp.in).
 
 /// Every adapter this build has, Tumble first.
 std::vector<std::unique_ptr<EngineAdapter>> makeAdapters();

@@ -43,9 +43,8 @@ add_library(bench_mujoco STATIC
   mjcf_writer.cpp)
 target_include_directories(bench_mujoco SYSTEM PRIVATE ${_mujoco_includes})
 target_link_libraries(bench_mujoco PUBLIC bench_common PRIVATE ${TUMBLE_BENCH_MUJOCO_TARGET})
-target_compile_definitions(bench_mujoco PUBLIC TUMBLE_BENCH_HAVE_MUJOCO)
 message(STATUS "tumble_bench: the mujoco adapter is built")
 
-# Checks of the adapter against analytic answers, run by hand (not a ctest test).
-add_executable(bench_mujoco_smoke mujoco_smoke.cpp)
-target_link_libraries(bench_mujoco_smoke PRIVATE bench_mujoco)
+# bench_smoke's checks of this adapter's conventions and limits.
+add_library(bench_mujoco_checks STATIC mujoco_checks.cpp)
+target_link_libraries(bench_mujoco_checks PRIVATE bench_smoke_checks bench_mujoco)

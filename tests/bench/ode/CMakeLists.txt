@@ -37,9 +37,8 @@ add_library(bench_ode STATIC
   ode_contact_reduction.cpp
   ode_presets.cpp)
 target_link_libraries(bench_ode PUBLIC bench_common PRIVATE ode_peer)
-target_compile_definitions(bench_ode PUBLIC TUMBLE_BENCH_HAVE_ODE)
 
-# Checks the adapter against analytic answers; run by hand, not by ctest.
-add_executable(bench_ode_smoke ode_smoke.cpp)
-target_link_libraries(bench_ode_smoke PRIVATE bench_ode)
-target_include_directories(bench_ode_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# bench_smoke's checks of this adapter's conventions.
+add_library(bench_ode_checks STATIC ode_checks.cpp)
+target_link_libraries(bench_ode_checks PRIVATE bench_smoke_checks bench_ode)
+target_include_directories(bench_ode_checks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -508,12 +508,17 @@ class Report:
                  "writes FILE, FILE-scaling.csv and FILE-info.csv. Its scenes are the scene "
                  "catalogue's entries that have a meter and that peers can run (`demos/catalog/`, "
                  "docs/scenes.md#built-in-scenes): a new entry is benchmarked without a change "
-                 "here. `bench_smoke [--engines a,b] [--scenes a,b]` runs every engine's `default` "
-                 "and `accurate` presets over each of those scenes for its quick duration at 1/60 s "
-                 "and prints the error beside the scene's peer tolerance (`SceneEntry::"
-                 "peerTolerance`), exiting 1 when any run is outside it; `bench_bullet_smoke`, "
-                 "`bench_ode_smoke` and `bench_mujoco_smoke` check what is particular to one "
-                 "adapter (shape margins, conventions, the peer's limits).")
+                 "here. `bench_smoke [--engines a,b] [--scenes a,b]` first runs every engine, "
+                 "with each of its presets, over small scenes with analytic answers "
+                 "(`tests/bench/harness/common_checks.cpp`: free fall, resting bodies, free "
+                 "spins, the cone's centre of mass, bounces, sliding friction) and over the checks "
+                 "of what is particular to one adapter (`tests/bench/<peer>/<peer>_checks.cpp`: "
+                 "shape margins, conventions, the peer's limits), each result beside its answer "
+                 "and tolerance; then it runs every engine's `default` and `accurate` presets over "
+                 "each of the harness's scenes for its quick duration at 1/60 s and prints the error "
+                 "beside the scene's peer tolerance (`SceneEntry::peerTolerance`). `--scenes` "
+                 "names scenes and checks alike; it exits 1 when any check or run is outside its "
+                 "tolerance.")
         self.out()
         self.out("`tests/bench/report/test_report.py` checks that a failed, exploded, timed-out, "
                  "crashed or skipped run reaches the page as its status, never as a number or "
