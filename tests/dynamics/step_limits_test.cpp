@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "support/bodies.h"
 #include "support/expect_error.h"
-#include "support/world_fingerprint.h"
+#include "tumble/snapshot.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -17,10 +19,10 @@ using testing::throwsErrorMentioning;
 TEST(StepLimits, AStepLongerThanTheMaximumIsRefused) {
   World world;
   world.createBody(testing::cube(Vec3(0.0, 2.0, 0.0)));
-  const std::vector<double> before = testing::fingerprint(world);
+  const std::uint64_t before = stateHash(world);
   EXPECT_TRUE(throwsErrorMentioning([&] { world.step(kMaxTimeStep * 1.01); }, {"dt", "at most"}));
   EXPECT_TRUE(throwsErrorMentioning([&] { world.step(10.0); }, {"dt"}));
-  EXPECT_EQ(testing::fingerprint(world), before);
+  EXPECT_EQ(stateHash(world), before);
 }
 
 // Stepped at 1 Hz a tower of ten cubes fell through its floor to y = -28.6 m, and at 10 Hz it
@@ -93,10 +95,10 @@ TEST(StepLimits, ABodyThatLeavesTheWorldIsBlamedForLeaving) {
   def.name = "faller";
   def.linearVelocity = Vec3(0.0, -120.0, 0.0);
   world.createBody(def);
-  const std::vector<double> before = testing::fingerprint(world);
+  const std::uint64_t before = stateHash(world);
   EXPECT_TRUE(throwsErrorMentioning([&] { world.step(1.0 / 60.0); },
                                     {"faller", "beyond the world's bounds", "left the world"}));
-  EXPECT_EQ(testing::fingerprint(world), before);
+  EXPECT_EQ(stateHash(world), before);
 }
 
 }  // namespace

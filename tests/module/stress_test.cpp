@@ -8,13 +8,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "support/world_fingerprint.h"
+#include "tumble/snapshot.h"
 #include "tumble/world.h"
 
 namespace tumble::testing {
@@ -170,7 +171,7 @@ private:
     const bool any = pick(id);
     const BodyId stale = stale_.empty() ? BodyId{} : stale_.back();
     const int kind = std::uniform_int_distribution<int>(0, 17)(random_);
-    const std::vector<double> before = fingerprint(world_);
+    const std::uint64_t before = stateHash(world_);
     const std::size_t collidersBefore = world_.collisionWorld().colliderCount();
     try {
       switch (kind) {
@@ -225,7 +226,7 @@ private:
     } catch (const std::exception& e) {
       ADD_FAILURE() << "bad call " << kind << " threw a non-tumble exception: " << e.what();
     }
-    EXPECT_EQ(fingerprint(world_), before) << "bad call " << kind << " changed the world";
+    EXPECT_EQ(stateHash(world_), before) << "bad call " << kind << " changed the world";
     EXPECT_EQ(world_.collisionWorld().colliderCount(), collidersBefore) << "bad call " << kind;
   }
 

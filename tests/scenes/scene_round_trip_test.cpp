@@ -4,16 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "builtin_scenes.h"
 #include "support/expect_error.h"
-#include "support/world_fingerprint.h"
+#include "tumble/snapshot.h"
 #include "tumble/world_settings_fields.h"
 
 namespace tumble {
 namespace {
 
-using testing::fingerprint;
 using testing::throwsErrorMentioning;
 
 void expectSameBody(const BodyDef& a, const BodyDef& b, const std::string& where) {
@@ -63,12 +63,12 @@ void expectSameScene(const Scene& a, const Scene& b) {
 void expectSameWorlds(const Scene& a, const Scene& b, int steps) {
   const auto worldA = buildWorld(a);
   const auto worldB = buildWorld(b);
-  EXPECT_EQ(fingerprint(*worldA), fingerprint(*worldB));
+  EXPECT_EQ(stateHash(*worldA), stateHash(*worldB));
   for (int i = 0; i < steps; ++i) {
     worldA->step(a.dt);
     worldB->step(b.dt);
   }
-  EXPECT_EQ(fingerprint(*worldA), fingerprint(*worldB));
+  EXPECT_EQ(stateHash(*worldA), stateHash(*worldB));
 }
 
 // Every field away from its default, and numbers that only survive with all 17 digits.

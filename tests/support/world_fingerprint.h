@@ -1,6 +1,8 @@
 #pragma once
-// Everything observable about a world's bodies, flattened, so a test can check that a rejected
-// call changed nothing (bit for bit).
+// Everything observable about a world's bodies through the public Body view, flattened. Other
+// tests compare whole worlds by tumble::stateHash; the snapshot tests use this instead, because
+// stateHash is computed from the very bytes a snapshot holds, so a field the snapshot codec left
+// out would be missing from both sides of the comparison and go unseen.
 
 #include <vector>
 

@@ -3,17 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <limits>
 
 #include "support/expect_error.h"
-#include "support/world_fingerprint.h"
 #include "tumble/body_def_fields.h"
+#include "tumble/snapshot.h"
 #include "tumble/world.h"
 
 namespace tumble {
 namespace {
 
-using testing::fingerprint;
 using testing::throwsErrorMentioning;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -31,14 +31,14 @@ protected:
     world.addForce(crate, Vec3(0.0, 5.0, 0.0));
     world.step(1.0 / 60.0);
     world.addTorque(crate, Vec3(1.0, 0.0, 0.0));
-    before = fingerprint(world);
+    before = stateHash(world);
   }
 
   // Runs `action`, expects an Error mentioning all `fragments`, and checks nothing changed.
   template <typename Action>
   void expectRejected(Action action, std::initializer_list<std::string> fragments) {
     EXPECT_TRUE(throwsErrorMentioning(action, fragments));
-    EXPECT_EQ(fingerprint(world), before);
+    EXPECT_EQ(stateHash(world), before);
   }
 
   BodyDef withShape(collision::Shape shape) {
@@ -49,7 +49,7 @@ protected:
 
   World world;
   BodyId crate;
-  std::vector<double> before;
+  std::uint64_t before = 0;
 };
 
 TEST_F(BadInput, ShapeSizes) {
@@ -161,7 +161,7 @@ TEST_F(BadInput, ValidateBodyDefSaysWhatCreateBodySays) {
     EXPECT_FALSE(fromValidate.empty());
     EXPECT_EQ(fromValidate, fromCreate);
   }
-  EXPECT_EQ(fingerprint(world), before);
+  EXPECT_EQ(stateHash(world), before);
   EXPECT_NO_THROW(validate(BodyDef{}));
 }
 
@@ -215,7 +215,7 @@ TEST_F(BadInput, UnknownOrDestroyedBodyId) {
   expectRejected([&] { world.addForce(BodyId{7, 1}, Vec3(1, 0, 0)); }, {"body id", "index 7"});
   const BodyId extra = world.createBody(BodyDef{});
   world.destroyBody(extra);
-  before = fingerprint(world);
+  before = stateHash(world);
   expectRejected([&] { world.addForce(extra, Vec3(1, 0, 0)); }, {"body id"});
   expectRejected([&] { world.destroyBody(extra); }, {"body id"});
 }
@@ -224,12 +224,12 @@ TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
   // Finite inputs can still overflow: a huge but finite velocity and force sum to infinity.
   world.applyLinearImpulse(crate, Vec3(1.79e308, 0.0, 0.0));
   world.addForce(crate, Vec3(1.7e308, 0.0, 0.0));
-  before = fingerprint(world);
+  before = stateHash(world);
   expectRejected([&] { world.step(1.0 / 60.0); }, {"crate", "non-finite", "linear velocity"});
   // Without the force the velocity stays finite but carries the body out of the world in one
   // step: that is blamed as a speed, not as leaving, since it did not wander off but was thrown.
   world.clearForces(crate);
-  before = fingerprint(world);
+  before = stateHash(world);
   expectRejected([&] { world.step(kMaxTimeStep); },
                  {"crate", "beyond the world's bounds", "too large"});
   // The refused steps kept everything as it was; a sane velocity lets the world go on.
@@ -240,10 +240,10 @@ TEST_F(BadInput, AStepThatWouldOverflowIsRefusedAndNamesTheBody) {
 
 TEST_F(BadInput, AccumulatorsThatWouldOverflowAreRefused) {
   world.addForce(crate, Vec3(1e308, 0.0, 0.0));
-  before = fingerprint(world);
+  before = stateHash(world);
   expectRejected([&] { world.addForce(crate, Vec3(1e308, 0.0, 0.0)); }, {"force", "overflow"});
   world.applyLinearImpulse(crate, Vec3(0.0, 1e308, 0.0));  // 1 kg: the velocity is still finite
-  before = fingerprint(world);
+  before = stateHash(world);
   expectRejected([&] { world.applyLinearImpulse(crate, Vec3(0.0, 1e308, 0.0)); },
                  {"impulse", "overflow"});
 }

@@ -3,28 +3,29 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "support/bodies.h"
 #include "support/expect_error.h"
-#include "support/world_fingerprint.h"
 #include "tumble/mass_properties.h"
+#include "tumble/snapshot.h"
 #include "tumble/world.h"
 
 namespace tumble {
 namespace {
 
-using testing::fingerprint;
 using testing::throwsErrorMentioning;
 
 class MassLimits : public ::testing::Test {
 protected:
   MassLimits() {
     world.createBody(testing::groundSlab());
-    before = fingerprint(world);
+    before = stateHash(world);
   }
 
   void expectRefused(const BodyDef& def, std::initializer_list<std::string> fragments) {
     EXPECT_TRUE(throwsErrorMentioning([&] { world.createBody(def); }, fragments));
-    EXPECT_EQ(fingerprint(world), before);
+    EXPECT_EQ(stateHash(world), before);
   }
 
   static BodyDef sphere(double radius) {
@@ -34,7 +35,7 @@ protected:
   }
 
   World world;
-  std::vector<double> before;
+  std::uint64_t before = 0;
 };
 
 TEST_F(MassLimits, MassesWhoseInverseOrImpulseOverflowAreRefused) {
