@@ -541,8 +541,9 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
   const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * slip[0],
                             p.tangentImpulse[1] - p.frictionMass * slip[1]};
   // Squared, so that a sticking point (the common case) needs no square root; nor does a point
-  // that carries no load (a speculative one, or one the normal row let go), whose bound is zero
-  // and whose friction is then released whatever the slip.
+  // that carries no load, whose bound is zero and whose friction is then released whatever the
+  // slip. Those are common: a fifth of a pyramid's points are speculative ones between the side
+  // faces of neighbouring cubes.
   const double lengthSq = wanted[0] * wanted[0] + wanted[1] * wanted[1];
   const double scale = !(lengthSq > bound * bound) ? 1.0
                        : bound > 0.0               ? bound / std::sqrt(lengthSq)
