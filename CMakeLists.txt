@@ -36,11 +36,15 @@ endif()
 
 # Eigen, and GoogleTest in the tests, are most of a source's compile time: about 3 of the 4 s a
 # test source takes at -O2. Each target with several sources compiles them once, into a
-# precompiled header. ccache cannot cache a source built with one, so a build that relies on
-# ccache may turn TUMBLE_PRECOMPILE_HEADERS off.
+# precompiled header, or (`REUSE_FROM other`) uses another target's. ccache cannot cache a source
+# built with one, so a build that relies on ccache may turn TUMBLE_PRECOMPILE_HEADERS off.
 function(tumble_precompile_headers target)
   if(TUMBLE_PRECOMPILE_HEADERS)
-    target_precompile_headers(${target} PRIVATE ${ARGN})
+    if(ARGV1 STREQUAL "REUSE_FROM")
+      target_precompile_headers(${target} REUSE_FROM ${ARGV2})
+    else()
+      target_precompile_headers(${target} PRIVATE ${ARGN})
+    endif()
     # A precompiled header the compiler finds unusable would otherwise be skipped without a word.
     target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Winvalid-pch>)
   endif()

@@ -9,20 +9,12 @@ if(TUMBLE_PRECOMPILE_HEADERS)
   tumble_precompile_headers(tumble_test_headers <gtest/gtest.h> <tumble/world.h>)
 endif()
 
-# Builds a suite's sources with the shared precompiled header, when there is one.
-function(tumble_use_test_headers target)
-  if(TUMBLE_PRECOMPILE_HEADERS)
-    target_precompile_headers(${target} REUSE_FROM tumble_test_headers)
-    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Winvalid-pch>)
-  endif()
-endfunction()
-
 # One executable per suite keeps failures easy to place and lets ctest run suites in parallel.
 function(tumble_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tumble::engine tumble_options GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  tumble_use_test_headers(${name})
+  tumble_precompile_headers(${name} REUSE_FROM tumble_test_headers)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -18,7 +18,7 @@ target_compile_definitions(tumble_viewer_tests PRIVATE
   TUMBLE_CLI="$<TARGET_FILE:tumble>"
   TUMBLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/demos/scenes")
 add_dependencies(tumble_viewer_tests tumble-viewer tumble)
-tumble_use_test_headers(tumble_viewer_tests)
+tumble_precompile_headers(tumble_viewer_tests REUSE_FROM tumble_test_headers)
 # Mesa and GLFW keep allocations until exit, which LeakSanitizer would report as the viewer's.
 gtest_discover_tests(tumble_viewer_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -19,12 +19,12 @@
 #include <iostream>
 #include <limits>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "bench_scene.h"
 #include "csv_output.h"
+#include "list_argument.h"
 #include "run.h"
 #include "scaling.h"
 
@@ -37,15 +37,6 @@ struct Options {
   bool quick = false, scaling = false, scenesOn = true;
   std::string csv = "bench.csv";
 };
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
 
 Options parse(int argc, char** argv) {
   Options o;

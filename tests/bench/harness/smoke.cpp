@@ -16,27 +16,22 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "bench_scene.h"
+#include "list_argument.h"
 #include "run.h"
 #include "smoke_check.h"
 
 namespace bench {
 namespace {
 
-constexpr double kDt = 1.0 / 60.0;
 constexpr unsigned kRunTimeLimitSeconds = 120;
 
 std::set<std::string> listArgument(int& i, int argc, char** argv) {
   if (i + 1 >= argc) throw std::invalid_argument(std::string(argv[i]) + " needs a value");
-  std::set<std::string> items;
-  std::stringstream stream(argv[++i]);
-  std::string item;
-  while (std::getline(stream, item, ','))
-    if (!item.empty()) items.insert(item);
-  return items;
+  const std::vector<std::string> items = splitList(argv[++i]);
+  return {items.begin(), items.end()};
 }
 
 // The checks of one engine, common ones first; returns the number of failures.
@@ -89,8 +84,8 @@ int run(int argc, char** argv) {
     for (const BenchScene& scene : allScenes()) {
       if (!sceneNames.empty() && !sceneNames.count(scene.spec.name)) continue;
       for (const char* preset : {"default", "accurate"}) {
-        const RunResult r = runSceneIsolated(*adapter, scene, preset, kDt, scene.quickDuration,
-                                             kRunTimeLimitSeconds);
+        const RunResult r = runSceneIsolated(*adapter, scene, preset, smoke::kDt,
+                                             scene.quickDuration, kRunTimeLimitSeconds);
         const double error = r.measurement.error;
         const bool ok = r.status == "ok" && std::isfinite(error) && error <= scene.peerTolerance;
         ++runs;
