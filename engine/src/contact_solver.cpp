@@ -9,6 +9,7 @@
 #include "tumble/integrators.h"
 #include "tumble/internal/assert.h"
 #include "tumble/internal/capacity.h"
+#include "tumble/internal/solver_lanes.h"
 
 namespace tumble::detail {
 namespace {
@@ -165,21 +166,11 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   points_.resize(pointRoom);
   std::size_t pointsUsed = 0;
   const Split split{splitContact, splitStatic};
-  for (collision::Manifold& m : manifolds) {
-    // A manifold's owners are live bodies: the world drops a body's manifolds with it.
-    TUMBLE_ASSERT(bodies[static_cast<std::size_t>(m.ownerA >> 32)] &&
-                  bodies[static_cast<std::size_t>(m.ownerB >> 32)]);
-    TUMBLE_ASSERT(m.pointCount <= collision::kMaxManifoldPoints);
-    const Body& a = *bodies[static_cast<std::size_t>(m.ownerA >> 32)];
-    const Body& b = *bodies[static_cast<std::size_t>(m.ownerB >> 32)];
-    // Sleeping islands never touch awake ones (World wakes them first), so skipping them leaves
-    // nothing unsolved.
-    const bool simulatedA = a.isDynamic() && !a.isAsleep();
-    const bool simulatedB = b.isDynamic() && !b.isAsleep();
-    if (simulatedA || simulatedB) {
-      buildConstraint(m, h, split, points_.data() + pointsUsed, constraints_.emplace_back());
-      pointsUsed += m.pointCount;
-    }
+  orderByLevel(manifolds);
+  for (const std::uint32_t index : levelOrder_) {
+    collision::Manifold& m = manifolds[index];
+    buildConstraint(m, h, split, points_.data() + pointsUsed, constraints_.emplace_back());
+    pointsUsed += m.pointCount;
   }
   // What the constraints share: each body's reach and pose at prepare, the push list.
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
@@ -198,6 +189,57 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     if (mayPush(c, h * settings.substeps)) pushable_.push_back(k);
     anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
   }
+  kernel_ = laneWidth() == LaneWidth::Baseline ? baselineLaneKernel() : laneKernel();
+  buildLanes();
+}
+
+// Gauss-Seidel in manifold order, rearranged without changing a bit of its answer: a
+// constraint's level is one more than that of the latest earlier constraint on either of its
+// moving bodies, and the constraints are built level by level, each level in manifold order. Two
+// constraints that share a moving body keep their order, and any others touch disjoint memory,
+// so every pass, forwards or backwards, computes exactly what the manifold order does. What it
+// buys is that the constraints of one level are independent, so they can be solved side by side
+// in SIMD lanes (contact_lanes.h).
+void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds) {
+  levelOrder_.clear();
+  manifoldLevel_.clear();
+  nextLevel_.assign(bodies_.size(), 0);
+  std::uint32_t levels = 0;
+  for (std::uint32_t index = 0; index < manifolds.size(); ++index) {
+    const collision::Manifold& m = manifolds[index];
+    // A manifold's owners are live bodies: the world drops a body's manifolds with it.
+    const std::size_t slotA = static_cast<std::size_t>(m.ownerA >> 32);
+    const std::size_t slotB = static_cast<std::size_t>(m.ownerB >> 32);
+    TUMBLE_ASSERT(bodies_[slotA] && bodies_[slotB]);
+    TUMBLE_ASSERT(m.pointCount <= collision::kMaxManifoldPoints);
+    const Body& a = *bodies_[slotA];
+    const Body& b = *bodies_[slotB];
+    // Sleeping islands never touch awake ones (World wakes them first), so skipping them leaves
+    // nothing unsolved.
+    if (!(a.isDynamic() && !a.isAsleep()) && !(b.isDynamic() && !b.isAsleep())) continue;
+    // Only a dynamic body is written by a pass; static and kinematic ones are read only.
+    std::uint32_t level = 0;
+    if (a.isDynamic()) level = std::max(level, nextLevel_[slotA]);
+    if (b.isDynamic()) level = std::max(level, nextLevel_[slotB]);
+    if (a.isDynamic()) nextLevel_[slotA] = level + 1;
+    if (b.isDynamic()) nextLevel_[slotB] = level + 1;
+    levels = std::max(levels, level + 1);
+    levelOrder_.push_back(index);
+    manifoldLevel_.push_back(level);
+  }
+  // A counting sort, stable, so each level keeps the manifold order; levelEnd_[l] is where
+  // level l ends in the sorted order.
+  levelEnd_.assign(levels, 0);
+  for (const std::uint32_t level : manifoldLevel_) ++levelEnd_[level];
+  std::uint32_t end = 0;
+  for (std::uint32_t& count : levelEnd_) count = end += count;
+  sortedOrder_.resize(levelOrder_.size());
+  for (std::size_t k = levelOrder_.size(); k-- > 0;)
+    sortedOrder_[--levelEnd_[manifoldLevel_[k]]] = levelOrder_[k];
+  // Placing from the back moved each entry to its level's start: put the ends back.
+  for (std::uint32_t level = 0; level < levels; ++level)
+    levelEnd_[level] = level + 1 < levels ? levelEnd_[level + 1] : end;
+  levelOrder_.swap(sortedOrder_);
 }
 
 void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Split& split,
@@ -219,6 +261,8 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   c.rollingMass[0] = angularEffectiveMass(*a, *b, c.tangent[0]);
   c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
   c.spinImpulse = 0.0;
+  c.lanePoints = nullptr;
+  c.lane = 0;
   c.rollingImpulse[0] = c.rollingImpulse[1] = 0.0;
   c.points = points;
   c.pointCount = m.pointCount;
@@ -460,7 +504,8 @@ void ImpulseSolver::warmStart() {
       // Through the rows' angular parts, fixed at prepare, which spares turning the impulse's
       // moment through the inverse inertia.
       const Point& p = c.points[i];
-      const double j[3] = {p.normalImpulse, p.tangentImpulse[0], p.tangentImpulse[1]};
+      const Accumulated sum = accumulated(c, i);
+      const double j[3] = {sum.normal, sum.tangent0, sum.tangent1};
       const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
       if (a.isDynamic()) {
         a.linearVelocity_ -= a.inverseMass() * impulse;
@@ -489,36 +534,190 @@ void ImpulseSolver::solve(double h, bool useBias) {
   const std::uint64_t passInStep = pass_ - passAtPrepare_;
   const bool backwardsPoints = ((passInStep >> 1) ^ passInStep) & 1;
   const bool backwardsConstraints = (passInStep >> 2) & 1;
+  // Sweeping the constraints forwards and backwards in turn (symmetric Gauss-Seidel) spreads a
+  // correction through a stack in both directions instead of favouring the first pair.
+  if (soft && !sweep_.empty()) {
+    const LanePass lanePass{inverseH, settings_.maxPushVelocity, useBias, backwardsPoints};
+    const std::size_t count = sweep_.size();
+    for (std::size_t n = 0; n < count; ++n) {
+      const SweepItem item = sweep_[backwardsConstraints ? count - 1 - n : n];
+      if (item.isBatch) solveBatch(batches_[item.index], lanePass);
+      else solveConstraint(constraints_[item.index], inverseH, useBias, backwardsPoints);
+    }
+    return;
+  }
   const std::size_t count = constraints_.size();
   for (std::size_t n = 0; n < count; ++n) {
-    // Sweeping the constraints forwards and backwards in turn (symmetric Gauss-Seidel) spreads
-    // a correction through a stack in both directions instead of favouring the first pair.
-    Constraint& c = constraints_[backwardsConstraints ? count - 1 - n : n];
-    const Motion motion = motionSincePrepare(c);
-    if (c.pointCount > 1) solveCentre(c, motion, inverseH, useBias);
-    for (std::size_t k = 0; k < c.pointCount; ++k) {
-      // Alternating the order from pass to pass keeps Gauss-Seidel from favouring one corner,
-      // which would slowly twist and walk a stack sideways.
-      const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
-      Point& p = c.points[i];
-      const double separation = currentSeparation(motion, p.rows[0], p.separation);
-      auto [bias, massScale, impulseScale] =
-          normalTarget(c, p.softness, separation, inverseH, useBias);
-      if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
-        // The classic solver folds restitution into the velocity target.
-        bias = std::min(bias, c.restitution * p.approachSpeed);
-      }
-      const double vn = rowVelocity(c, c.normal, p.rows[0]);
-      double impulse = -p.normalMass * massScale * (vn + bias) - impulseScale * p.normalImpulse;
-      const double accumulated = std::max(p.normalImpulse + impulse, 0.0);
-      impulse = accumulated - p.normalImpulse;
-      p.normalImpulse = accumulated;
-      applyRowImpulse(c, c.normal, p.rows[0], impulse);
-    }
-    // Friction after the normal rows, so that its bound uses this pass's normal impulses.
-    for (std::size_t i = 0; i < c.pointCount; ++i) solveFriction(c, c.points[i]);
-    solveRollingAndSpin(c);
+    solveConstraint(constraints_[backwardsConstraints ? count - 1 - n : n], inverseH, useBias,
+                    backwardsPoints);
   }
+}
+
+void ImpulseSolver::solveConstraint(Constraint& c, double inverseH, bool useBias,
+                                    bool backwardsPoints) {
+  const bool soft = settings_.contactSolver == tumble::ContactSolver::SoftStep;
+  const Motion motion = motionSincePrepare(c);
+  if (c.pointCount > 1) solveCentre(c, motion, inverseH, useBias);
+  for (std::size_t k = 0; k < c.pointCount; ++k) {
+    // Alternating the order from pass to pass keeps Gauss-Seidel from favouring one corner,
+    // which would slowly twist and walk a stack sideways.
+    const std::size_t i = backwardsPoints ? c.pointCount - 1 - k : k;
+    Point& p = c.points[i];
+    const double separation = currentSeparation(motion, p.rows[0], p.separation);
+    auto [bias, massScale, impulseScale] =
+        normalTarget(c, p.softness, separation, inverseH, useBias);
+    if (!soft && p.approachSpeed < -settings_.restitutionThreshold && c.restitution > 0.0) {
+      // The classic solver folds restitution into the velocity target.
+      bias = std::min(bias, c.restitution * p.approachSpeed);
+    }
+    const double vn = rowVelocity(c, c.normal, p.rows[0]);
+    double impulse = -p.normalMass * massScale * (vn + bias) - impulseScale * p.normalImpulse;
+    const double accumulated = std::max(p.normalImpulse + impulse, 0.0);
+    impulse = accumulated - p.normalImpulse;
+    p.normalImpulse = accumulated;
+    applyRowImpulse(c, c.normal, p.rows[0], impulse);
+  }
+  // Friction after the normal rows, so that its bound uses this pass's normal impulses.
+  for (std::size_t i = 0; i < c.pointCount; ++i) solveFriction(c, c.points[i]);
+  solveRollingAndSpin(c);
+}
+
+namespace {
+
+void setLane(LaneVec& to, std::size_t lane, const Vec3& value) {
+  to.x.lane[lane] = value.x();
+  to.y.lane[lane] = value.y();
+  to.z.lane[lane] = value.z();
+}
+void setLane(LaneRow& to, std::size_t lane, const ImpulseSolver::Row& row) {
+  setLane(to.crossA, lane, row.crossA);
+  setLane(to.crossB, lane, row.crossB);
+  setLane(to.angularA, lane, row.angularA);
+  setLane(to.angularB, lane, row.angularB);
+}
+
+}  // namespace
+
+// The constraints of each level that the lanes can take (no rolling resistance, no spinning
+// friction) go in batches of kLanes with the same point count; the rest, and a batch that would
+// have one lane, are swept one by one. Within a level the order is free: none of its constraints
+// shares a moving body with another.
+void ImpulseSolver::buildLanes() {
+  sweep_.clear();
+  batches_.clear();
+  lanePoints_.clear();
+  if (settings_.contactSolver != ContactSolver::SoftStep || laneWidth() == LaneWidth::Scalar)
+    return;
+  std::uint32_t begin = 0;
+  for (const std::uint32_t end : levelEnd_) {
+    std::uint32_t pending[collision::kMaxManifoldPoints + 1][kLanes];
+    std::uint32_t pendingCount[collision::kMaxManifoldPoints + 1] = {};
+    const auto flush = [&](std::size_t points) {
+      if (pendingCount[points] == 1) {
+        sweep_.push_back({pending[points][0], false});
+      } else if (pendingCount[points] > 1) {
+        addBatch(std::span(pending[points], pendingCount[points]));
+      }
+      pendingCount[points] = 0;
+    };
+    for (std::uint32_t index = begin; index < end; ++index) {
+      const Constraint& c = constraints_[index];
+      if (c.rollingResistance > 0.0 || c.spinningFriction > 0.0) {
+        sweep_.push_back({index, false});
+        continue;
+      }
+      pending[c.pointCount][pendingCount[c.pointCount]++] = index;
+      if (pendingCount[c.pointCount] == kLanes) flush(c.pointCount);
+    }
+    for (std::size_t points = 1; points <= collision::kMaxManifoldPoints; ++points) flush(points);
+    begin = end;
+  }
+  // Without a batch the plain sweep does the same work without the indirection.
+  if (batches_.empty()) sweep_.clear();
+  countLaneBatches(batches_.size());
+  // Once every batch is in: the room of lanePoints_ moves while it grows.
+  for (const LaneBatch& batch : batches_) {
+    for (std::uint32_t lane = 0; lane < batch.lanes; ++lane) {
+      Constraint& c = constraints_[batch.constraint[lane]];
+      c.lanePoints = lanePoints_.data() + batch.firstPoint;
+      c.lane = lane;
+    }
+  }
+}
+
+void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
+  sweep_.push_back({static_cast<std::uint32_t>(batches_.size()), true});
+  LaneBatch& batch = batches_.emplace_back();
+  batch.lanes = static_cast<std::uint32_t>(members.size());
+  batch.pointCount = static_cast<std::uint32_t>(constraints_[members[0]].pointCount);
+  batch.firstPoint = static_cast<std::uint32_t>(lanePoints_.size());
+  lanePoints_.resize(lanePoints_.size() + batch.pointCount);
+  LanePoint* points = lanePoints_.data() + batch.firstPoint;
+  // A lane out of use reads zeros and writes nothing.
+  static const double idle[3] = {0.0, 0.0, 0.0};
+  for (std::size_t lane = 0; lane < kLanes; ++lane) {
+    batch.linearA[lane] = batch.angularA[lane] = batch.linearB[lane] = batch.angularB[lane] =
+        const_cast<double*>(idle);
+    batch.shiftA[lane] = batch.turnA[lane] = batch.shiftB[lane] = batch.turnB[lane] = idle;
+    batch.writesA[lane] = batch.writesB[lane] = false;
+  }
+  for (std::size_t lane = 0; lane < members.size(); ++lane) {
+    Constraint& c = constraints_[members[lane]];
+    batch.constraint[lane] = members[lane];
+    batch.linearA[lane] = c.a->linearVelocity_.data();
+    batch.angularA[lane] = c.a->angularVelocity_.data();
+    batch.linearB[lane] = c.b->linearVelocity_.data();
+    batch.angularB[lane] = c.b->angularVelocity_.data();
+    batch.shiftA[lane] = motion_[c.slotA].shift.data();
+    batch.turnA[lane] = motion_[c.slotA].turn.data();
+    batch.shiftB[lane] = motion_[c.slotB].shift.data();
+    batch.turnB[lane] = motion_[c.slotB].turn.data();
+    batch.writesA[lane] = c.a->isDynamic();
+    batch.writesB[lane] = c.b->isDynamic();
+    setLane(batch.normal, lane, c.normal);
+    setLane(batch.tangent0, lane, c.tangent[0]);
+    setLane(batch.tangent1, lane, c.tangent[1]);
+    setLane(batch.centreRow, lane, c.centreRow);
+    batch.friction.lane[lane] = c.friction;
+    batch.splitDepth.lane[lane] = c.splitDepth;
+    batch.inverseMassA.lane[lane] = c.a->inverseMass();
+    batch.inverseMassB.lane[lane] = c.b->inverseMass();
+    batch.dynamicA.lane[lane] = c.a->isDynamic() ? 1.0 : 0.0;
+    batch.dynamicB.lane[lane] = c.b->isDynamic() ? 1.0 : 0.0;
+    batch.centreSeparation.lane[lane] = c.centreSeparation;
+    batch.centreMass.lane[lane] = c.centreMass;
+    batch.centreBiasRate.lane[lane] = c.centreSoftness.biasRate;
+    batch.centreMassScale.lane[lane] = c.centreSoftness.massScale;
+    batch.centreImpulseScale.lane[lane] = c.centreSoftness.impulseScale;
+    for (std::size_t i = 0; i < c.pointCount; ++i) {
+      const Point& p = c.points[i];
+      LanePoint& to = points[i];
+      for (std::size_t r = 0; r < 3; ++r) setLane(to.rows[r], lane, p.rows[r]);
+      to.separation.lane[lane] = p.separation;
+      to.normalMass.lane[lane] = p.normalMass;
+      to.frictionMass.lane[lane] = p.frictionMass;
+      to.biasRate.lane[lane] = p.softness.biasRate;
+      to.massScale.lane[lane] = p.softness.massScale;
+      to.impulseScale.lane[lane] = p.softness.impulseScale;
+      to.normalImpulse.lane[lane] = p.normalImpulse;
+      to.tangentImpulse0.lane[lane] = p.tangentImpulse[0];
+      to.tangentImpulse1.lane[lane] = p.tangentImpulse[1];
+    }
+  }
+}
+
+void ImpulseSolver::solveBatch(const LaneBatch& batch, const LanePass& pass) {
+  kernel_(batch, lanePoints_.data() + batch.firstPoint, pass);
+}
+
+ImpulseSolver::Accumulated ImpulseSolver::accumulated(const Constraint& c, std::size_t i) {
+  if (c.lanePoints) {
+    const LanePoint& p = c.lanePoints[i];
+    return {p.normalImpulse.lane[c.lane], p.tangentImpulse0.lane[c.lane],
+            p.tangentImpulse1.lane[c.lane]};
+  }
+  const Point& p = c.points[i];
+  return {p.normalImpulse, p.tangentImpulse[0], p.tangentImpulse[1]};
 }
 
 void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
@@ -724,9 +923,10 @@ void ImpulseSolver::storeImpulses() {
   for (Constraint& c : constraints_) {
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       collision::ContactPoint& cp = c.manifold->points[i];
-      cp.normalImpulse = c.points[i].normalImpulse;
-      cp.tangentImpulse[0] = c.points[i].tangentImpulse[0];
-      cp.tangentImpulse[1] = c.points[i].tangentImpulse[1];
+      const Accumulated sum = accumulated(c, i);
+      cp.normalImpulse = sum.normal;
+      cp.tangentImpulse[0] = sum.tangent0;
+      cp.tangentImpulse[1] = sum.tangent1;
     }
   }
 }

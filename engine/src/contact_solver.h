@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "contact_lanes.h"
 #include "tumble/body.h"
 #include "tumble/collision/manifold.h"
 #include "tumble/world_settings.h"
@@ -108,6 +109,10 @@ private:
     Row centreRow;
     double centreSeparation;
     Softness centreSoftness;  // the manifold's; between moving bodies stiffened for its whole load
+    // Where a constraint solved in lanes keeps its accumulated impulses (lane `lane` of its
+    // batch's points); null for the others, which keep them in `points`.
+    LanePoint* lanePoints;
+    std::uint32_t lane;
   };
 
   /// Split-impulse depths (m) for constraints between two dynamic bodies and against an
@@ -119,6 +124,9 @@ private:
   /// `points` on.
   void buildConstraint(collision::Manifold& m, double h, const Split& split, Point* points,
                        Constraint& c) const;
+  /// Fills levelOrder_ with the indices of the manifolds that need a constraint, in the order
+  /// the constraints are built and swept, and levelEnd_ with where each level ends in it.
+  void orderByLevel(std::span<const collision::Manifold> manifolds);
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
   /// Velocity along `direction` of B relative to A at the row's point, and an impulse along it.
   static double rowVelocity(const Constraint& c, const Vec3& direction, const Row& row);
@@ -155,6 +163,19 @@ private:
   /// pass, since the bodies move between passes but not within one.
   void measureMotion();
   void solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias);
+  /// One constraint's part of a pass: the centre row, the normal rows, friction, rolling and
+  /// spin.
+  void solveConstraint(Constraint& c, double inverseH, bool useBias, bool backwardsPoints);
+  /// The sweep of the soft step's passes, levels in order: batches for the lanes, and the
+  /// constraints they cannot take.
+  void buildLanes();
+  void addBatch(std::span<const std::uint32_t> members);
+  void solveBatch(const LaneBatch& batch, const LanePass& pass);
+  struct Accumulated {
+    double normal, tangent0, tangent1;
+  };
+  /// The impulses point i of `c` has accumulated, wherever they are kept (see LanePoint).
+  static Accumulated accumulated(const Constraint& c, std::size_t i);
   /// The normal velocity a point leaves an impact with, if it is one this substep: e times the
   /// speed at the surface, both carried between the surface and `separation` (m) by the
   /// bodies' relative gravity, so the bounce is as if it happened at the surface.
@@ -179,6 +200,16 @@ private:
 
   std::vector<Constraint> constraints_;
   std::vector<Point> points_;  // the constraints' points, each constraint's together, in order
+  // orderByLevel's result and workspace, kept so that their room is reused from step to step.
+  std::vector<std::uint32_t> levelOrder_, levelEnd_, sortedOrder_, manifoldLevel_, nextLevel_;
+  struct SweepItem {
+    std::uint32_t index;  // into batches_ or constraints_
+    bool isBatch;
+  };
+  std::vector<SweepItem> sweep_;  // empty: the passes sweep constraints_ one by one
+  std::vector<LaneBatch> batches_;
+  std::vector<LanePoint> lanePoints_;
+  LaneKernel kernel_ = nullptr;
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;      // by slot, as given to prepare, for this step
   std::vector<Push> push_;             // by slot

@@ -13,10 +13,13 @@ tumble_test_suite(tumble_module_tests
   snapshot_fuzz_test.cpp
   snapshot_test.cpp
   snapshot_validation_test.cpp
+  solver_lanes_test.cpp
   stress_test.cpp
 )
 target_include_directories(tumble_module_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(tumble_module_tests PRIVATE nlohmann_json::nlohmann_json tumble_scene_catalog)
+# tumble_internal: solver_lanes_test chooses the solver's path through an internal header.
+target_link_libraries(tumble_module_tests PRIVATE nlohmann_json::nlohmann_json tumble_scene_catalog
+  tumble_internal)
 target_compile_definitions(tumble_module_tests PRIVATE
   TUMBLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/demos/scenes")
 

@@ -359,7 +359,8 @@ class Report:
                  "one thread too, as the peers are) and on two (`threads2`), at dt = 1/60 s. The "
                  "states are the same bit for bit, so the error is too. Today the threads share out "
                  "the collision stage's narrowphase work only; the solver's passes run on one "
-                 "thread.")
+                 "thread, several constraints at a time in SIMD lanes (docs/solver.md, section "
+                 "2e).")
         self.out()
         self.table(["scene", "ms/step, 1 thread", "ms/step, 2 threads", "speed-up"], rows)
 

@@ -1,0 +1,82 @@
+#pragma once
+// The contact constraints of one level, solved side by side in SIMD lanes.
+//
+// A level (ImpulseSolver::orderByLevel) holds constraints that share no moving body, so solving
+// them together gives what solving them one after another does. A LaneBatch holds up to kLanes
+// of them with the same number of points, laid out lane by lane (structure of arrays) so that a
+// SIMD register holds one value of each. The kernel does, in every lane, the very operations of
+// the scalar pass, in the same order and with no fused multiply-add, so that its answer is the
+// scalar pass's bit for bit, whatever the register width (docs/solver.md, "Solver lanes").
+
+#include <cstddef>
+#include <cstdint>
+
+namespace tumble::detail {
+
+inline constexpr std::size_t kLanes = 4;
+
+struct alignas(32) LaneScalar {
+  double lane[kLanes];
+};
+struct LaneVec {
+  LaneScalar x, y, z;
+};
+/// ImpulseSolver::Row, a lane each.
+struct LaneRow {
+  LaneVec crossA, crossB, angularA, angularB;
+};
+/// One point of every constraint of a batch.
+struct LanePoint {
+  LaneRow rows[3];  // the normal, then the two tangents
+  LaneScalar separation, normalMass, frictionMass;
+  LaneScalar biasRate, massScale, impulseScale;  // the point's Softness
+  // Accumulated over the step: for the constraints in batches these are the solver's own, and
+  // the constraints' points do not hold them.
+  LaneScalar normalImpulse, tangentImpulse0, tangentImpulse1;
+};
+struct LaneBatch {
+  LaneVec normal, tangent0, tangent1;
+  LaneRow centreRow;
+  LaneScalar friction, splitDepth, inverseMassA, inverseMassB;
+  LaneScalar dynamicA, dynamicB;  // 1 where the body is dynamic (written), 0 where it is not
+  LaneScalar centreSeparation, centreMass;
+  LaneScalar centreBiasRate, centreMassScale, centreImpulseScale;  // the centre row's Softness
+  // Each lane's bodies, for the whole step: velocities (read, and written where dynamic), and
+  // their shift and turn since prepare (ImpulseSolver::measureMotion). A lane out of use reads
+  // zeros.
+  double* linearA[kLanes];
+  double* angularA[kLanes];
+  double* linearB[kLanes];
+  double* angularB[kLanes];
+  const double* shiftA[kLanes];
+  const double* turnA[kLanes];
+  const double* shiftB[kLanes];
+  const double* turnB[kLanes];
+  bool writesA[kLanes], writesB[kLanes];
+  std::uint32_t constraint[kLanes];  // into ImpulseSolver::constraints_
+  std::uint32_t lanes = 0;           // lanes in use, from the first
+  std::uint32_t pointCount = 0;      // of every constraint of the batch
+  std::uint32_t firstPoint = 0;      // its points in the solver's LanePoint array
+};
+
+struct LanePass {
+  double inverseH = 0.0;
+  double maxPushVelocity = 0.0;
+  bool useBias = false;
+  bool backwardsPoints = false;
+};
+
+/// One soft-step pass over one batch: the centre row, the normal rows, friction. The batch's
+/// constraints have no rolling resistance or spinning friction.
+using LaneKernel = void (*)(const LaneBatch& batch, LanePoint* points, const LanePass& pass);
+
+/// Adds to laneBatchesBuilt() (tumble/internal/solver_lanes.h).
+void countLaneBatches(std::size_t batches);
+
+/// The widest kernel this processor runs.
+LaneKernel laneKernel();
+/// The kernel on the narrowest registers (two lanes on x86-64), which every build has, for tests
+/// that compare the widths.
+LaneKernel baselineLaneKernel();
+
+}  // namespace tumble::detail

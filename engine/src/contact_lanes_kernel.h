@@ -1,0 +1,247 @@
+#pragma once
+// The lane kernel, for one instruction set. Included by one source per instruction set, each
+// compiled for it. Every expression mirrors one in ImpulseSolver::solve, solveCentre,
+// normalTarget and solveFriction, grouped as C++ groups the scalar one, so that the lanes round
+// exactly as the scalar pass does; a comment names the scalar line where the mirror is not plain.
+
+#include <cstddef>
+#include <utility>
+#include <xsimd/xsimd.hpp>
+
+#include "contact_lanes.h"
+
+namespace tumble::detail::lanes {
+
+template <class B>
+struct V3 {
+  B x, y, z;
+};
+
+template <class B>
+V3<B> load(const LaneVec& v, std::size_t first) {
+  return {B::load_aligned(v.x.lane + first), B::load_aligned(v.y.lane + first),
+          B::load_aligned(v.z.lane + first)};
+}
+template <class B>
+B load(const LaneScalar& s, std::size_t first) {
+  return B::load_aligned(s.lane + first);
+}
+// One 3-vector from each lane's pointer, built in registers: storing lanes one by one and then
+// loading them as one register would stall the load until every store had gone through.
+template <class B, std::size_t... Lane>
+V3<B> gather(const double* const* from, std::size_t first, std::index_sequence<Lane...>) {
+  using A = typename B::arch_type;
+  const auto set = [](auto... values) { return xsimd::kernel::set<A>(B{}, A{}, values...); };
+  return {set(from[first + Lane][0]...), set(from[first + Lane][1]...),
+          set(from[first + Lane][2]...)};
+}
+template <class B>
+V3<B> gather(const double* const* from, std::size_t first) {
+  return gather<B>(from, first, std::make_index_sequence<B::size>());
+}
+template <class B>
+void scatter(const V3<B>& v, double* const* to, const bool* writes, std::size_t first,
+             std::size_t lanes) {
+  alignas(64) double x[B::size], y[B::size], z[B::size];
+  v.x.store_aligned(x);
+  v.y.store_aligned(y);
+  v.z.store_aligned(z);
+  for (std::size_t lane = 0; lane < B::size && first + lane < lanes; ++lane) {
+    if (!writes[first + lane]) continue;
+    double* body = to[first + lane];
+    body[0] = x[lane];
+    body[1] = y[lane];
+    body[2] = z[lane];
+  }
+}
+
+// Eigen's dot of two 3-vectors: (x x' + y y') + z z'.
+template <class B>
+B dot(const V3<B>& a, const V3<B>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class B>
+V3<B> operator-(const V3<B>& a, const V3<B>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class B>
+V3<B> operator*(const B& s, const V3<B>& v) {
+  return {s * v.x, s * v.y, s * v.z};
+}
+template <class B>
+V3<B> operator+(const V3<B>& a, const V3<B>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+// Where `mask` is set, `to` becomes `value`; elsewhere it keeps its bits (a signed zero too).
+template <class B>
+void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to, const V3<B>& value) {
+  to = {xsimd::select(mask, value.x, to.x), xsimd::select(mask, value.y, to.y),
+        xsimd::select(mask, value.z, to.z)};
+}
+// std::max(a, b) and std::min(a, b), which return a on a tie.
+template <class B>
+B maxOf(const B& a, const B& b) {
+  return xsimd::select(a < b, b, a);
+}
+
+// The velocities of each lane's two bodies, in registers for the whole batch. A body that is not
+// dynamic is never written by the scalar pass, so its lanes keep their bits, a signed zero too.
+template <class B>
+struct Lanes {
+  using Mask = typename B::batch_bool_type;
+  V3<B> linearA, angularA, linearB, angularB;
+  Mask movesA, movesB;  // dynamic: the scalar pass writes only those
+
+  // a.linearVelocity_ -= (a.inverseMass() * impulse) * direction, and so on, in the lanes of
+  // `where`.
+  void applyRow(const Mask& where, const V3<B>& direction, const V3<B>& angularRowA,
+                const V3<B>& angularRowB, const B& inverseMassA, const B& inverseMassB,
+                const B& impulse) {
+    assignWhere(where && movesA, linearA, linearA - (inverseMassA * impulse) * direction);
+    assignWhere(where && movesA, angularA, angularA - impulse * angularRowA);
+    assignWhere(where && movesB, linearB, linearB + (inverseMassB * impulse) * direction);
+    assignWhere(where && movesB, angularB, angularB + impulse * angularRowB);
+  }
+  B rowVelocity(const V3<B>& direction, const V3<B>& crossA, const V3<B>& crossB) const {
+    return dot(direction, linearB - linearA) + dot(crossB, angularB) - dot(crossA, angularA);
+  }
+};
+
+template <class A>
+void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass) {
+  using B = xsimd::batch<double, A>;
+  using Mask = typename B::batch_bool_type;
+  constexpr std::size_t width = B::size;
+  static_assert(kLanes % width == 0);
+  const std::size_t pointCount = batch.pointCount;
+  const B zero(0.0), one(1.0);
+  const B inverseH(pass.inverseH), lowestBias(-pass.maxPushVelocity);
+  const Mask all = zero == zero;
+  for (std::size_t first = 0; first < batch.lanes; first += width) {
+    Lanes<B> v{gather<B>(batch.linearA, first),        gather<B>(batch.angularA, first),
+               gather<B>(batch.linearB, first),        gather<B>(batch.angularB, first),
+               load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+    const V3<B> turnA = gather<B>(batch.turnA, first), turnB = gather<B>(batch.turnB, first);
+    const V3<B> normal = load<B>(batch.normal, first);
+    // motionSincePrepare: (b.shift - a.shift).dot(c.normal)
+    const B normalShift =
+        dot(gather<B>(batch.shiftB, first) - gather<B>(batch.shiftA, first), normal);
+    const B inverseMassA = load<B>(batch.inverseMassA, first);
+    const B inverseMassB = load<B>(batch.inverseMassB, first);
+    const B splitDepth = load<B>(batch.splitDepth, first);
+    // currentSeparation: separationAtPrepare + m.normalShift + m.turnB . crossB - m.turnA . crossA
+    const auto separationOf = [&](const LaneRow& row, const B& atPrepare) {
+      return atPrepare + normalShift + dot(turnB, load<B>(row.crossB, first)) -
+             dot(turnA, load<B>(row.crossA, first));
+    };
+    // normalTarget, soft step: speculative, held, or pushed softly.
+    struct NormalTarget {
+      B bias, massScale, impulseScale;
+    };
+    const auto targetOf = [&](const B& separation, const B& biasRate, const B& massScale,
+                              const B& impulseScale) {
+      const Mask speculative = separation > zero;
+      const Mask held = pass.useBias ? Mask(-separation > splitDepth) : all;
+      const Mask plain = speculative || held;
+      return NormalTarget{
+          xsimd::select(speculative, separation * inverseH,
+                        xsimd::select(held, zero, maxOf(biasRate * separation, lowestBias))),
+          xsimd::select(plain, one, massScale), xsimd::select(plain, zero, impulseScale)};
+    };
+    B normalImpulse[4], tangentImpulse0[4], tangentImpulse1[4];
+    for (std::size_t i = 0; i < pointCount; ++i) {
+      normalImpulse[i] = load<B>(points[i].normalImpulse, first);
+      tangentImpulse0[i] = load<B>(points[i].tangentImpulse0, first);
+      tangentImpulse1[i] = load<B>(points[i].tangentImpulse1, first);
+    }
+
+    if (pointCount > 1) {  // solveCentre
+      const LaneRow& row = batch.centreRow;
+      const B separation = separationOf(row, load<B>(batch.centreSeparation, first));
+      B accumulated = zero;
+      for (std::size_t i = 0; i < pointCount; ++i) accumulated = accumulated + normalImpulse[i];
+      const NormalTarget target =
+          targetOf(separation, load<B>(batch.centreBiasRate, first),
+                   load<B>(batch.centreMassScale, first), load<B>(batch.centreImpulseScale, first));
+      const B vn = v.rowVelocity(normal, load<B>(row.crossA, first), load<B>(row.crossB, first));
+      const B impulse = -load<B>(batch.centreMass, first) * target.massScale * (vn + target.bias) -
+                        target.impulseScale * accumulated;
+      const B share = impulse / B(double(pointCount));
+      Mask pulls = zero != zero;
+      for (std::size_t i = 0; i < pointCount; ++i)
+        pulls = pulls || (normalImpulse[i] + share < zero);
+      const Mask pushes = !pulls;
+      for (std::size_t i = 0; i < pointCount; ++i)
+        normalImpulse[i] = xsimd::select(pushes, normalImpulse[i] + share, normalImpulse[i]);
+      v.applyRow(pushes, normal, load<B>(row.angularA, first), load<B>(row.angularB, first),
+                 inverseMassA, inverseMassB, impulse);
+    }
+
+    for (std::size_t k = 0; k < pointCount; ++k) {  // the normal rows
+      const std::size_t i = pass.backwardsPoints ? pointCount - 1 - k : k;
+      const LanePoint& p = points[i];
+      const LaneRow& row = p.rows[0];
+      const B separation = separationOf(row, load<B>(p.separation, first));
+      const NormalTarget target =
+          targetOf(separation, load<B>(p.biasRate, first), load<B>(p.massScale, first),
+                   load<B>(p.impulseScale, first));
+      const B vn = v.rowVelocity(normal, load<B>(row.crossA, first), load<B>(row.crossB, first));
+      B impulse = -load<B>(p.normalMass, first) * target.massScale * (vn + target.bias) -
+                  target.impulseScale * normalImpulse[i];
+      const B accumulated = maxOf(normalImpulse[i] + impulse, zero);
+      impulse = accumulated - normalImpulse[i];
+      normalImpulse[i] = accumulated;
+      v.applyRow(all, normal, load<B>(row.angularA, first), load<B>(row.angularB, first),
+                 inverseMassA, inverseMassB, impulse);
+    }
+
+    const V3<B> tangent0 = load<B>(batch.tangent0, first);
+    const V3<B> tangent1 = load<B>(batch.tangent1, first);
+    const B friction = load<B>(batch.friction, first);
+    for (std::size_t i = 0; i < pointCount; ++i) {  // solveFriction
+      const LanePoint& p = points[i];
+      const LaneRow& firstRow = p.rows[1];
+      const LaneRow& secondRow = p.rows[2];
+      const B bound = friction * normalImpulse[i];
+      const V3<B> linear = v.linearB - v.linearA;
+      const B slip0 = dot(tangent0, linear) + dot(load<B>(firstRow.crossB, first), v.angularB) -
+                      dot(load<B>(firstRow.crossA, first), v.angularA);
+      const B slip1 = dot(tangent1, linear) + dot(load<B>(secondRow.crossB, first), v.angularB) -
+                      dot(load<B>(secondRow.crossA, first), v.angularA);
+      const B frictionMass = load<B>(p.frictionMass, first);
+      const B wanted0 = tangentImpulse0[i] - frictionMass * slip0;
+      const B wanted1 = tangentImpulse1[i] - frictionMass * slip1;
+      const B lengthSq = wanted0 * wanted0 + wanted1 * wanted1;
+      const B scale =
+          xsimd::select(lengthSq > bound * bound,
+                        xsimd::select(bound > zero, bound / xsimd::sqrt(lengthSq), zero), one);
+      const B delta0 = scale * wanted0 - tangentImpulse0[i];
+      const B delta1 = scale * wanted1 - tangentImpulse1[i];
+      tangentImpulse0[i] = tangentImpulse0[i] + delta0;
+      tangentImpulse1[i] = tangentImpulse1[i] + delta1;
+      const V3<B> impulse = delta0 * tangent0 + delta1 * tangent1;
+      // a.linearVelocity_ -= a.inverseMass() * impulse;
+      // a.angularVelocity_ -= delta[0] * first.angularA + delta[1] * second.angularA;
+      assignWhere(v.movesA, v.linearA, v.linearA - inverseMassA * impulse);
+      assignWhere(v.movesA, v.angularA,
+                  v.angularA - (delta0 * load<B>(firstRow.angularA, first) +
+                                delta1 * load<B>(secondRow.angularA, first)));
+      assignWhere(v.movesB, v.linearB, v.linearB + inverseMassB * impulse);
+      assignWhere(v.movesB, v.angularB,
+                  v.angularB + (delta0 * load<B>(firstRow.angularB, first) +
+                                delta1 * load<B>(secondRow.angularB, first)));
+    }
+
+    for (std::size_t i = 0; i < pointCount; ++i) {
+      normalImpulse[i].store_aligned(points[i].normalImpulse.lane + first);
+      tangentImpulse0[i].store_aligned(points[i].tangentImpulse0.lane + first);
+      tangentImpulse1[i].store_aligned(points[i].tangentImpulse1.lane + first);
+    }
+    scatter(v.linearA, batch.linearA, batch.writesA, first, batch.lanes);
+    scatter(v.angularA, batch.angularA, batch.writesA, first, batch.lanes);
+    scatter(v.linearB, batch.linearB, batch.writesB, first, batch.lanes);
+    scatter(v.angularB, batch.angularB, batch.writesB, first, batch.lanes);
+  }
+}
+
+}  // namespace tumble::detail::lanes
