@@ -4,6 +4,7 @@ find_package(TBB REQUIRED)
 add_library(tumble_collision
   src/aabb.cpp
   src/broadphase.cpp
+  src/broadphase_grid.cpp
   src/collision_world.cpp
   src/collision_world_state.cpp
   src/fcl_adapter.cpp

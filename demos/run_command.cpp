@@ -173,14 +173,18 @@ public:
     if (pairs_.steps > 0) {
       std::fprintf(stderr,
                    "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
-                   "%zu candidate pairs; some overlapping pairs went unexamined\n",
-                   pairs_.steps, pairs_.first, collision::kMaxCandidatePairs);
+                   "candidate pairs (%zu per body, at least %zu); some overlapping pairs went "
+                   "unexamined\n",
+                   pairs_.steps, pairs_.first, collision::kPairBudgetPerCollider,
+                   collision::kMinPairBudget);
     }
     if (manifolds_.steps > 0) {
       std::fprintf(stderr,
                    "tumble: warning: %lld steps (the first: step %lld) reached the budget of "
-                   "%zu contact manifolds; some contacts were left out\n",
-                   manifolds_.steps, manifolds_.first, collision::kMaxManifolds);
+                   "contact manifolds (%zu per body, at least %zu); some contacts were left "
+                   "out\n",
+                   manifolds_.steps, manifolds_.first, collision::kManifoldBudgetPerCollider,
+                   collision::kMinManifoldBudget);
     }
     if (fast_.steps > 0) {
       std::fprintf(stderr,

@@ -5,6 +5,9 @@
 namespace tumble::collision::detail {
 namespace {
 
+// Dirty proxies that updateFatPairs takes on; more go to a rebuild.
+constexpr std::size_t kMostDirtyForUpdate = 32;
+
 bool contains(const Aabb& outer, const Aabb& inner) {
   return (outer.min.array() <= inner.min.array()).all() &&
          (inner.max.array() <= outer.max.array()).all();
@@ -111,17 +114,19 @@ bool Broadphase::accepts(const Proxy& x, const Proxy& y) const {
   return (x.filter.group & y.filter.mask) != 0 && (y.filter.group & x.filter.mask) != 0;
 }
 
-bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out) {
-  out.clear();
-  const auto boxOf = [&](std::uint32_t i) -> const Aabb& {
-    return useFat ? proxies_[i].fat : proxies_[i].box;
-  };
+void Broadphase::listLiveProxies() {
   order_.clear();
   for (std::uint32_t i = 0; i < proxies_.size(); ++i) {
     if (proxies_[i].alive) {
       order_.push_back(i);
     }
   }
+}
+
+bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out) {
+  out.clear();
+  const auto boxOf = [&](std::uint32_t i) -> const Aabb& { return this->boxOf(i, useFat); };
+  listLiveProxies();
   // Ties by id, so the order (and, at the limit, the pairs kept) depends on the boxes alone.
   std::sort(order_.begin(), order_.end(), [&](std::uint32_t x, std::uint32_t y) {
     const double mx = boxOf(x).min.x(), my = boxOf(y).min.x();
@@ -157,8 +162,10 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
 bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   out.clear();
   if (!dirty_.empty()) {
-    // Each dirty proxy is tested against every other: past an eighth of them a sweep is cheaper.
-    if (fatPairsValid_ && 8 * dirty_.size() <= index_.size()) {
+    // Each dirty proxy is tested against every other, so past a few of them the grid, about
+    // as dear as thirty tests a proxy, is cheaper.
+    if (fatPairsValid_ && dirty_.size() <= kMostDirtyForUpdate &&
+        8 * dirty_.size() <= index_.size()) {
       fatPairsValid_ = updateFatPairs(limit);
     } else {
       fatPairsValid_ = false;
@@ -170,7 +177,7 @@ bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   }
   if (!fatPairsValid_) {
     // A fat set past the limit is not kept: the given boxes are swept directly until it fits.
-    fatPairsValid_ = sweep(true, limit, fatPairs_);
+    fatPairsValid_ = gridPairs(true, limit, fatPairs_);
   }
   if (fatPairsValid_) {
     for (const FatPair& f : fatPairs_) {

@@ -70,9 +70,17 @@ private:
   };
 
   /// Sweeps all proxies' fat boxes (or given boxes, with `useFat` false) along x; false when
-  /// more than `limit` pairs were found (`out` then holds `limit`).
+  /// more than `limit` pairs were found (`out` then holds `limit`, the first in sweep order).
   bool sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out);
+  /// The same pairs as sweep(), sorted by (a, b), found through a uniform grid
+  /// (broadphase_grid.cpp); false when there are more than `limit` (`out` is then of no use).
+  bool gridPairs(bool useFat, std::size_t limit, std::vector<FatPair>& out);
   bool accepts(const Proxy& x, const Proxy& y) const;
+  const Aabb& boxOf(std::uint32_t slot, bool useFat) const {
+    return useFat ? proxies_[slot].fat : proxies_[slot].box;
+  }
+  /// order_ becomes the live proxies' slots, in slot order.
+  void listLiveProxies();
   void markDirty(std::uint32_t slot);
   /// Brings the kept fat pairs up to date for the dirty proxies alone; false (nothing kept)
   /// when that would pass `limit`.
@@ -86,6 +94,14 @@ private:
   std::vector<FatPair> fatPairs_;     // sorted by (a, b)
   std::vector<FatPair> newPairs_;     // scratch for updateFatPairs
   std::vector<std::uint32_t> dirty_;  // slots with `dirty` set
+  // gridPairs' workspace, kept so that its room is reused.
+  struct GridEntry {
+    std::int64_t x, y, z;  // a cell
+    std::uint32_t slot;    // a proxy whose box reaches into it
+  };
+  std::vector<GridEntry> gridEntries_;
+  std::vector<std::uint32_t> largeProxies_, gridCandidates_;
+  std::vector<double> gridExtents_;
   bool fatPairsValid_ = false;
 };
 

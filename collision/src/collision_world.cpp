@@ -157,7 +157,8 @@ void CollisionWorld::update() {
   Impl& impl = *impl_;
   budget_ = {};
   // Sorted by (a, b) and filtered by owner, static and groups already.
-  budget_.pairsLimited = impl.broadphase.pairs(kMaxCandidatePairs, impl.rawPairs);
+  budget_.pairsLimited = impl.broadphase.pairs(pairBudget(impl.colliders.size()), impl.rawPairs);
+  const std::size_t manifoldLimit = manifoldBudget(impl.colliders.size());
 
   // Each pair's manifold is worked out on its own, into its own slot, and the slots are read in
   // pair order afterwards, so the result cannot depend on the threads. The cache's refreshes
@@ -210,7 +211,7 @@ void CollisionWorld::update() {
   reused.clear();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pairCount; ++i) {
-    if (kept == kMaxManifolds) {
+    if (kept == manifoldLimit) {
       budget_.manifoldsLimited = true;
       break;
     }

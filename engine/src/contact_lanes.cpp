@@ -9,16 +9,8 @@ namespace tumble::detail {
 
 #if TUMBLE_LANES_AVX2
 // In contact_lanes_avx2.cpp, the one source compiled for AVX2.
-void solveBatchAvx2(const LaneBatch& batch, LanePoint* points, const LanePass& pass);
+LaneKernels avx2LaneKernels();
 #endif
-
-namespace {
-
-void solveBatchBaseline(const LaneBatch& batch, LanePoint* points, const LanePass& pass) {
-  lanes::solveBatch<xsimd::default_arch>(batch, points, pass);
-}
-
-}  // namespace
 
 namespace {
 std::atomic<LaneWidth> chosenWidth{LaneWidth::Widest};
@@ -33,15 +25,15 @@ std::uint64_t laneBatchesBuilt() { return batchesBuilt.load(std::memory_order_re
 void setLaneWidth(LaneWidth width) { chosenWidth.store(width, std::memory_order_relaxed); }
 LaneWidth laneWidth() { return chosenWidth.load(std::memory_order_relaxed); }
 
-LaneKernel baselineLaneKernel() { return &solveBatchBaseline; }
+LaneKernels baselineLaneKernels() { return lanes::kernelsFor<xsimd::default_arch>(); }
 
-LaneKernel laneKernel() {
+LaneKernels laneKernels() {
 #if TUMBLE_LANES_AVX2
   // Asked of the processor and the system (AVX's registers must be saved on a switch), once.
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return &solveBatchAvx2;
+  if (avx2) return avx2LaneKernels();
 #endif
-  return &solveBatchBaseline;
+  return baselineLaneKernels();
 }
 
 }  // namespace tumble::detail

@@ -66,17 +66,22 @@ struct LanePass {
   bool backwardsPoints = false;
 };
 
-/// One soft-step pass over one batch: the centre row, the normal rows, friction. The batch's
-/// constraints have no rolling resistance or spinning friction.
-using LaneKernel = void (*)(const LaneBatch& batch, LanePoint* points, const LanePass& pass);
+/// The kernels for one instruction set.
+struct LaneKernels {
+  /// One soft-step pass over one batch: the centre row, the normal rows, friction. The batch's
+  /// constraints have no rolling resistance or spinning friction.
+  void (*solve)(const LaneBatch& batch, LanePoint* points, const LanePass& pass);
+  /// The warm start of one batch: its points' accumulated impulses applied to the bodies.
+  void (*warmStart)(const LaneBatch& batch, const LanePoint* points);
+};
 
 /// Adds to laneBatchesBuilt() (tumble/internal/solver_lanes.h).
 void countLaneBatches(std::size_t batches);
 
-/// The widest kernel this processor runs.
-LaneKernel laneKernel();
-/// The kernel on the narrowest registers (two lanes on x86-64), which every build has, for tests
-/// that compare the widths.
-LaneKernel baselineLaneKernel();
+/// The widest kernels this processor runs.
+LaneKernels laneKernels();
+/// The kernels on the narrowest registers (two lanes on x86-64), which every build has, for
+/// tests that compare the widths.
+LaneKernels baselineLaneKernels();
 
 }  // namespace tumble::detail

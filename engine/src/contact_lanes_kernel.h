@@ -244,4 +244,51 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
   }
 }
 
+// ImpulseSolver::warmStart for one batch. Its constraints have no spin or rolling impulse.
+template <class A>
+void warmStartBatch(const LaneBatch& batch, const LanePoint* points) {
+  using B = xsimd::batch<double, A>;
+  constexpr std::size_t width = B::size;
+  const B zero(0.0);
+  for (std::size_t first = 0; first < batch.lanes; first += width) {
+    Lanes<B> v{gather<B>(batch.linearA, first),        gather<B>(batch.angularA, first),
+               gather<B>(batch.linearB, first),        gather<B>(batch.angularB, first),
+               load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+    const V3<B> normal = load<B>(batch.normal, first);
+    const V3<B> tangent0 = load<B>(batch.tangent0, first);
+    const V3<B> tangent1 = load<B>(batch.tangent1, first);
+    const B inverseMassA = load<B>(batch.inverseMassA, first);
+    const B inverseMassB = load<B>(batch.inverseMassB, first);
+    for (std::size_t i = 0; i < batch.pointCount; ++i) {
+      const LanePoint& p = points[i];
+      const B j0 = load<B>(p.normalImpulse, first);
+      const B j1 = load<B>(p.tangentImpulse0, first);
+      const B j2 = load<B>(p.tangentImpulse1, first);
+      // impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1]
+      const V3<B> impulse = j0 * normal + j1 * tangent0 + j2 * tangent1;
+      // a.linearVelocity_ -= a.inverseMass() * impulse;
+      // a.angularVelocity_ -= j[0] * rows[0].angularA + j[1] * rows[1].angularA + ...
+      assignWhere(v.movesA, v.linearA, v.linearA - inverseMassA * impulse);
+      assignWhere(v.movesA, v.angularA,
+                  v.angularA - (j0 * load<B>(p.rows[0].angularA, first) +
+                                j1 * load<B>(p.rows[1].angularA, first) +
+                                j2 * load<B>(p.rows[2].angularA, first)));
+      assignWhere(v.movesB, v.linearB, v.linearB + inverseMassB * impulse);
+      assignWhere(v.movesB, v.angularB,
+                  v.angularB + (j0 * load<B>(p.rows[0].angularB, first) +
+                                j1 * load<B>(p.rows[1].angularB, first) +
+                                j2 * load<B>(p.rows[2].angularB, first)));
+    }
+    scatter(v.linearA, batch.linearA, batch.writesA, first, batch.lanes);
+    scatter(v.angularA, batch.angularA, batch.writesA, first, batch.lanes);
+    scatter(v.linearB, batch.linearB, batch.writesB, first, batch.lanes);
+    scatter(v.angularB, batch.angularB, batch.writesB, first, batch.lanes);
+  }
+}
+
+template <class A>
+LaneKernels kernelsFor() {
+  return {&solveBatch<A>, &warmStartBatch<A>};
+}
+
 }  // namespace tumble::detail::lanes

@@ -189,7 +189,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     if (mayPush(c, h * settings.substeps)) pushable_.push_back(k);
     anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
   }
-  kernel_ = laneWidth() == LaneWidth::Baseline ? baselineLaneKernel() : laneKernel();
+  kernels_ = laneWidth() == LaneWidth::Baseline ? baselineLaneKernels() : laneKernels();
   buildLanes();
 }
 
@@ -493,30 +493,48 @@ void ImpulseSolver::resolveImpacts(double h) {
 }
 
 void ImpulseSolver::warmStart() {
-  for (Constraint& c : constraints_) {
-    // The angular rows start each step from zero (they are not stored in the manifold) and are
-    // carried from substep to substep within it.
+  // In the passes' order: within a level the order is free, so this is the manifold order's
+  // answer too.
+  if (!sweep_.empty()) {
+    for (const SweepItem item : sweep_) {
+      if (item.isBatch) {
+        const LaneBatch& batch = batches_[item.index];
+        kernels_.warmStart(batch, lanePoints_.data() + batch.firstPoint);
+      } else {
+        warmStartConstraint(constraints_[item.index]);
+      }
+    }
+    return;
+  }
+  for (Constraint& c : constraints_) warmStartConstraint(c);
+}
+
+void ImpulseSolver::warmStartConstraint(Constraint& c) {
+  // The angular rows start each step from zero (they are not stored in the manifold) and are
+  // carried from substep to substep within it; without resistance they stay zero, and applying
+  // nothing is skipped.
+  if (c.spinImpulse != 0.0 || c.rollingImpulse[0] != 0.0 || c.rollingImpulse[1] != 0.0) {
     applyAngularImpulse(c, c.spinImpulse * c.normal + c.rollingImpulse[0] * c.tangent[0] +
                                c.rollingImpulse[1] * c.tangent[1]);
-    Body& a = *c.a;
-    Body& b = *c.b;
-    for (std::size_t i = 0; i < c.pointCount; ++i) {
-      // Through the rows' angular parts, fixed at prepare, which spares turning the impulse's
-      // moment through the inverse inertia.
-      const Point& p = c.points[i];
-      const Accumulated sum = accumulated(c, i);
-      const double j[3] = {sum.normal, sum.tangent0, sum.tangent1};
-      const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
-      if (a.isDynamic()) {
-        a.linearVelocity_ -= a.inverseMass() * impulse;
-        a.angularVelocity_ -=
-            j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
-      }
-      if (b.isDynamic()) {
-        b.linearVelocity_ += b.inverseMass() * impulse;
-        b.angularVelocity_ +=
-            j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
-      }
+  }
+  Body& a = *c.a;
+  Body& b = *c.b;
+  for (std::size_t i = 0; i < c.pointCount; ++i) {
+    // Through the rows' angular parts, fixed at prepare, which spares turning the impulse's
+    // moment through the inverse inertia.
+    const Point& p = c.points[i];
+    const Accumulated sum = accumulated(c, i);
+    const double j[3] = {sum.normal, sum.tangent0, sum.tangent1};
+    const Vec3 impulse = j[0] * c.normal + j[1] * c.tangent[0] + j[2] * c.tangent[1];
+    if (a.isDynamic()) {
+      a.linearVelocity_ -= a.inverseMass() * impulse;
+      a.angularVelocity_ -=
+          j[0] * p.rows[0].angularA + j[1] * p.rows[1].angularA + j[2] * p.rows[2].angularA;
+    }
+    if (b.isDynamic()) {
+      b.linearVelocity_ += b.inverseMass() * impulse;
+      b.angularVelocity_ +=
+          j[0] * p.rows[0].angularB + j[1] * p.rows[1].angularB + j[2] * p.rows[2].angularB;
     }
   }
 }
@@ -707,7 +725,7 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
 }
 
 void ImpulseSolver::solveBatch(const LaneBatch& batch, const LanePass& pass) {
-  kernel_(batch, lanePoints_.data() + batch.firstPoint, pass);
+  kernels_.solve(batch, lanePoints_.data() + batch.firstPoint, pass);
 }
 
 ImpulseSolver::Accumulated ImpulseSolver::accumulated(const Constraint& c, std::size_t i) {

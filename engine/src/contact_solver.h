@@ -171,6 +171,7 @@ private:
   void buildLanes();
   void addBatch(std::span<const std::uint32_t> members);
   void solveBatch(const LaneBatch& batch, const LanePass& pass);
+  void warmStartConstraint(Constraint& c);
   struct Accumulated {
     double normal, tangent0, tangent1;
   };
@@ -209,7 +210,7 @@ private:
   std::vector<SweepItem> sweep_;  // empty: the passes sweep constraints_ one by one
   std::vector<LaneBatch> batches_;
   std::vector<LanePoint> lanePoints_;
-  LaneKernel kernel_ = nullptr;
+  LaneKernels kernels_{};
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;      // by slot, as given to prepare, for this step
   std::vector<Push> push_;             // by slot

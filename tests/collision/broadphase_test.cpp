@@ -217,5 +217,37 @@ TEST(CollisionBroadphase, AabbsMatchTheShapes) {
   EXPECT_NEAR(box.min.x(), std::min(lowest, pose.transformPoint(Vec3(0, 0.6, 0)).x()), 1e-8);
 }
 
+// The budgets grow with the world: a layer of 40,000 spheres, each pressed 1 mm into its four
+// neighbours, has 79,600 touching pairs and, with the diagonal neighbours whose boxes overlap,
+// 158,802 candidates, past both floors (131,072 and 65,536). Nothing is left out, and every
+// touching pair gets its manifold.
+TEST(CollisionBroadphase, BudgetsGrowWithTheColliderCount) {
+  constexpr int side = 200;
+  constexpr double radius = 0.1;
+  constexpr double spacing = 2.0 * radius - 0.001;
+  CollisionWorld world;
+  for (int row = 0; row < side; ++row) {
+    for (int column = 0; column < side; ++column) {
+      ColliderDef def;
+      def.shape = Sphere{radius};
+      def.bodyPose.position = Vec3(column * spacing, 0.0, row * spacing);
+      def.owner = static_cast<std::uint64_t>(row * side + column);
+      world.add(def);
+    }
+  }
+  ASSERT_GT(pairBudget(world.colliderCount()), kMinPairBudget);
+  world.update();
+  EXPECT_FALSE(world.budget().pairsLimited);
+  EXPECT_FALSE(world.budget().manifoldsLimited);
+  const std::size_t touching = 2u * side * (side - 1);
+  const std::size_t diagonal = 2u * (side - 1) * (side - 1);
+  EXPECT_EQ(world.candidatePairs().size(), touching + diagonal);
+  EXPECT_GT(world.candidatePairs().size(), kMinPairBudget);
+  std::size_t withPoints = 0;
+  for (const Manifold& m : world.manifolds()) withPoints += m.pointCount > 0 ? 1 : 0;
+  EXPECT_EQ(withPoints, touching);
+  EXPECT_GT(touching, kMinManifoldBudget);
+}
+
 }  // namespace
 }  // namespace tumble::collision::test

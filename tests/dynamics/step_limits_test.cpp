@@ -81,8 +81,9 @@ TEST(StepLimits, AHeapAtOnePointStaysWithinTheBudgetsAndSaysSo) {
   for (int i = 0; i < 1000; ++i) world.createBody(testing::ball(Vec3::Zero()));
   ASSERT_NO_THROW(world.step(1.0 / 60.0));
   EXPECT_TRUE(world.warnings().pairsLimited);
-  EXPECT_LE(world.collisionWorld().candidatePairs().size(), collision::kMaxCandidatePairs);
-  EXPECT_LE(world.contacts().size(), collision::kMaxManifolds);
+  // A thousand colliders are under the budgets' floors, which are then the budgets.
+  EXPECT_LE(world.collisionWorld().candidatePairs().size(), collision::kMinPairBudget);
+  EXPECT_LE(world.contacts().size(), collision::kMinManifoldBudget);
   for (const BodyId id : world.bodyIds()) {
     ASSERT_TRUE(world.body(id).position().allFinite());
   }

@@ -63,9 +63,9 @@ inline constexpr std::array<StepProfile::Stage, 10> StepProfile::kStages{{
 /// What the last step had to leave out or could not promise. All clear in a healthy scene; a
 /// demo or game should show it when it is not, since each item is a contact that may be missed.
 struct StepWarnings {
-  /// Candidate pairs reached collision::kMaxCandidatePairs: some overlapping pairs went unexamined.
+  /// Candidate pairs reached collision::pairBudget: some overlapping pairs went unexamined.
   bool pairsLimited = false;
-  /// Touching pairs reached collision::kMaxManifolds: some contacts were left out.
+  /// Touching pairs reached collision::manifoldBudget: some contacts were left out.
   bool manifoldsLimited = false;
   /// Bodies whose travel this step exceeded the largest speculative margin, so they may pass
   /// through a thin body unseen (beyond about 95 m/s at 60 Hz).

@@ -10,10 +10,10 @@
 namespace bench {
 
 struct ScalingPlan {
-  std::vector<int> counts{100, 300, 1000, 3000, 10000};
+  std::vector<int> counts{100, 300, 1000, 3000, 10000, 30000, 100000};
   double dt = 1.0 / 60.0;
   int settleSteps = 10;  // untimed: the layers close their 5 mm gaps and touch
-  /// Bigger piles are timed over fewer steps: a 10,000-body step can take a second.
+  /// Bigger piles are timed over fewer steps: a 100,000-body step can take seconds.
   int timedSteps(int count) const { return std::clamp(20000 / count, 5, 20); }
   unsigned timeLimitSeconds = 120;  // per count; past it the point is recorded as timed out
 };

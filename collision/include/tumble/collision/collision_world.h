@@ -9,6 +9,7 @@
 //
 // then read manifolds() (and write impulses back into them) and the event arrays.
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -21,13 +22,28 @@
 
 namespace tumble::collision {
 
-/// Most candidate pairs one update() examines. Bodies heaped at one point make n^2 / 2 pairs
-/// (50 million for 10,000 bodies); past this the rest are skipped for that update and
-/// `budget().pairsLimited` says so. A settled pile has about three pairs per body.
-inline constexpr std::size_t kMaxCandidatePairs = std::size_t{1} << 17;
-/// Most manifolds one update() keeps (up to kMaxManifoldPoints points each); the rest are
-/// dropped for that update and `budget().manifoldsLimited` says so.
-inline constexpr std::size_t kMaxManifolds = std::size_t{1} << 16;
+/// Most candidate pairs one update() examines: kPairBudgetPerCollider for each collider, and at
+/// least kMinPairBudget. Bodies heaped at one point make n^2 / 2 pairs (50 million for 10,000
+/// bodies); past the budget the rest are skipped for that update and `budget().pairsLimited`
+/// says so. A settled pile has about three pairs per body, and spheres stacked in a cubic lattice
+/// thirteen (the diagonal neighbours' boxes overlap too).
+inline constexpr std::size_t kMinPairBudget = std::size_t{1} << 17;
+/// Candidate pairs one update() may examine per collider (see kMinPairBudget).
+inline constexpr std::size_t kPairBudgetPerCollider = 32;
+/// Most manifolds one update() keeps (up to kMaxManifoldPoints points each):
+/// kManifoldBudgetPerCollider for each collider, and at least kMinManifoldBudget. The rest are
+/// dropped for that update and `budget().manifoldsLimited` says so. A settled pile has about two
+/// manifolds per body, a cubic lattice of spheres three.
+inline constexpr std::size_t kMinManifoldBudget = std::size_t{1} << 16;
+/// Manifolds one update() may keep per collider (see kMinManifoldBudget).
+inline constexpr std::size_t kManifoldBudgetPerCollider = 16;
+/// The budgets of a world of `colliders` colliders.
+constexpr std::size_t pairBudget(std::size_t colliders) {
+  return std::max(kMinPairBudget, kPairBudgetPerCollider * colliders);
+}
+constexpr std::size_t manifoldBudget(std::size_t colliders) {  ///< see kMinManifoldBudget
+  return std::max(kMinManifoldBudget, kManifoldBudgetPerCollider * colliders);
+}
 
 /// m: a manifold is reused, its points refreshed from their anchors, while no point of either
 /// collider moved further than this relative to the other since the narrowphase built it. Also
@@ -50,8 +66,8 @@ struct PairCacheStats {
 
 /// Whether the last update() reached a budget and so left contacts out.
 struct UpdateBudget {
-  bool pairsLimited = false;      ///< kMaxCandidatePairs reached: some overlapping pairs unexamined
-  bool manifoldsLimited = false;  ///< kMaxManifolds reached: some touching pairs dropped
+  bool pairsLimited = false;      ///< pairBudget() reached: some overlapping pairs unexamined
+  bool manifoldsLimited = false;  ///< manifoldBudget() reached: some touching pairs dropped
 };
 
 /// Everything needed to add a collider.
@@ -118,7 +134,7 @@ public:
   Aabb worldAabb(ColliderId id) const;
 
   /// Broadphase, narrowphase, manifolds, persistence and events for the current poses, within
-  /// kMaxCandidatePairs and kMaxManifolds.
+  /// pairBudget(colliderCount()) and manifoldBudget(colliderCount()).
   void update();
   /// Which budgets the last update() reached.
   const UpdateBudget& budget() const { return budget_; }
