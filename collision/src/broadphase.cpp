@@ -5,8 +5,10 @@
 namespace tumble::collision::detail {
 namespace {
 
-// Dirty proxies that updateFatPairs takes on; more go to a rebuild.
-constexpr std::size_t kMostDirtyForUpdate = 32;
+// Dirty proxies that updateFatPairs takes on; more go to a rebuild. Each is tested against every
+// proxy, about 1.5 ns a test, where the grid's rebuild takes about 0.3 us a proxy (measured on
+// a 100,000-sphere pile): they cost the same at about 200.
+constexpr std::size_t kMostDirtyForUpdate = 192;
 
 bool contains(const Aabb& outer, const Aabb& inner) {
   return (outer.min.array() <= inner.min.array()).all() &&
@@ -162,8 +164,8 @@ bool Broadphase::sweep(bool useFat, std::size_t limit, std::vector<FatPair>& out
 bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   out.clear();
   if (!dirty_.empty()) {
-    // Each dirty proxy is tested against every other, so past a few of them the grid, about
-    // as dear as thirty tests a proxy, is cheaper.
+    // Each dirty proxy is tested against every other: past an eighth of them, or past
+    // kMostDirtyForUpdate, a rebuild is cheaper.
     if (fatPairsValid_ && dirty_.size() <= kMostDirtyForUpdate &&
         8 * dirty_.size() <= index_.size()) {
       fatPairsValid_ = updateFatPairs(limit);

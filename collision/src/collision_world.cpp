@@ -167,12 +167,19 @@ void CollisionWorld::update() {
   std::vector<Manifold>& fresh = impl.spareManifolds;
   std::vector<PairOutcome>& outcomes = impl.pairOutcomes;
   std::vector<Impl::CacheMiss>& misses = impl.cacheMisses;
+  std::vector<std::uint32_t>& slots = impl.pairSlots;
   const std::size_t pairCount = impl.rawPairs.size();
-  ::tumble::detail::reserveGrowing(fresh, pairCount);
-  fresh.resize(pairCount);
   outcomes.resize(pairCount);
+  slots.resize(pairCount);
   misses.clear();
   const double base = settings_.speculativeMargin;
+  std::size_t refreshed = 0;
+  const auto roomFor = [](std::vector<Manifold>& room, std::size_t count) {
+    if (room.size() < count) {
+      ::tumble::detail::reserveGrowing(room, count);
+      room.resize(room.capacity());
+    }
+  };
   std::size_t old = 0;  // manifolds_ is sorted by (a, b) as rawPairs is: one merge walk
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
@@ -185,23 +192,28 @@ void CollisionWorld::update() {
     }
     const bool known =
         old < manifolds_.size() && manifolds_[old].a == pair.a && manifolds_[old].b == pair.b;
-    Manifold& out = fresh[i];
     const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
-    if (known && detail::refreshFromCache(manifolds_[old], pair.colliderA->cache,
-                                          pair.colliderB->cache, margin, out)) {
+    if (known) roomFor(impl.refreshedRoom, refreshed + 1);
+    if (known &&
+        detail::refreshFromCache(manifolds_[old], pair.colliderA->cache, pair.colliderB->cache,
+                                 margin, impl.refreshedRoom[refreshed])) {
       // The slots past the points are left as a freshly built manifold leaves them, so that a
       // saved state does not depend on what the storage held before.
+      Manifold& out = impl.refreshedRoom[refreshed];
       std::fill(out.points.begin() + static_cast<std::ptrdiff_t>(out.pointCount), out.points.end(),
                 ContactPoint{});
       outcomes[i] = PairOutcome::Reused;
+      slots[i] = static_cast<std::uint32_t>(refreshed++);
     } else {
+      slots[i] = static_cast<std::uint32_t>(misses.size());
       misses.push_back({i, margin});
     }
   }
+  roomFor(impl.builtRoom, misses.size());
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const auto [i, margin] = misses[k];
-      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[i]);
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, impl.builtRoom[k]);
     }
   });
 
@@ -209,9 +221,10 @@ void CollisionWorld::update() {
   cacheStats_ = {};
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
-  std::size_t kept = 0;
+  fresh.clear();
+  ::tumble::detail::reserveGrowing(fresh, std::min(pairCount, manifoldLimit));
   for (std::size_t i = 0; i < pairCount; ++i) {
-    if (kept == manifoldLimit) {
+    if (fresh.size() == manifoldLimit) {
       budget_.manifoldsLimited = true;
       break;
     }
@@ -222,12 +235,12 @@ void CollisionWorld::update() {
     if (outcome == PairOutcome::Separated) ++cacheStats_.separated;
     if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++cacheStats_.narrowphase;
     if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
-    TUMBLE_ASSERT(fresh[i].pointCount <= kMaxManifoldPoints);
-    if (kept != i) fresh[kept] = fresh[i];
+    const Manifold& m =
+        outcome == PairOutcome::Reused ? impl.refreshedRoom[slots[i]] : impl.builtRoom[slots[i]];
+    TUMBLE_ASSERT(m.pointCount <= kMaxManifoldPoints);
+    fresh.push_back(m);
     reused.push_back(outcome == PairOutcome::Reused);
-    ++kept;
   }
-  fresh.resize(kept);
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
   begin_.clear();

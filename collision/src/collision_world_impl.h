@@ -96,6 +96,13 @@ struct CollisionWorld::Impl {
     double margin;
   };
   std::vector<CacheMiss> cacheMisses;
+  /// Room for the manifolds the cache refreshed and the narrowphase built in the update in
+  /// progress, one slot a pair that needs one (a miss, of which a third in a pile lie apart,
+  /// needs one too). They only grow: resizing down and up again would construct every manifold
+  /// anew each step, hundreds of megabytes in a 100,000-body pile.
+  std::vector<Manifold> refreshedRoom, builtRoom;
+  /// Per candidate pair of the update in progress: its slot in refreshedRoom or builtRoom.
+  std::vector<std::uint32_t> pairSlots;
   tumble::detail::Workers workers;
 
   /// The shape-derived fields of a collider whose shape is set.
