@@ -1,8 +1,9 @@
 // The broadphase's full rebuild through a uniform grid. A sweep along one axis tests every pair
-// whose boxes overlap along that axis, which in a pile n bodies wide in all three directions is
-// about n^(5/3) tests: 1.5 s a step for 100,000 spheres. A grid tests only boxes that share a
-// cell, so the work grows with n. The pairs are exactly the sweep's, in the same (a, b) order:
-// the choice between them is one of speed only.
+// whose boxes overlap along that axis: about n^(5/3) tests for a pile as deep as it is wide,
+// n^(3/2) for one of a fixed depth, so that a 100,000-sphere pile's collide stage took up to
+// 1.5 s a step. A grid tests only boxes that share a cell, so the work grows with n. The pairs
+// are exactly the sweep's, in the same (a, b) order: the choice between them is one of speed
+// only.
 
 #include <algorithm>
 #include <cmath>
