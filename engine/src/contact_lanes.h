@@ -14,6 +14,8 @@
 namespace tumble::detail {
 
 inline constexpr std::size_t kLanes = 4;
+/// The most points a constraint of a batch has (collision::kMaxManifoldPoints).
+inline constexpr std::size_t kMaxLanePoints = 4;
 
 struct alignas(32) LaneScalar {
   double lane[kLanes];

@@ -1,8 +1,9 @@
 #pragma once
-// The lane kernel, for one instruction set. Included by one source per instruction set, each
-// compiled for it. Every expression mirrors one in ImpulseSolver::solve, solveCentre,
-// normalTarget and solveFriction, grouped as C++ groups the scalar one, so that the lanes round
-// exactly as the scalar pass does; a comment names the scalar line where the mirror is not plain.
+// The lane kernels, for one instruction set. Included by one source per instruction set, each
+// compiled for it. Every expression mirrors one in ImpulseSolver::solveConstraint, solveCentre,
+// normalTarget, solveFriction and warmStartConstraint, grouped as C++ groups the scalar one, so
+// that the lanes round exactly as the scalar pass does; a comment names the scalar line where the
+// mirror is not plain.
 
 #include <cstddef>
 #include <utility>
@@ -78,7 +79,7 @@ void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to, const V3<B>
   to = {xsimd::select(mask, value.x, to.x), xsimd::select(mask, value.y, to.y),
         xsimd::select(mask, value.z, to.z)};
 }
-// std::max(a, b) and std::min(a, b), which return a on a tie.
+// std::max(a, b), which returns a unless b is greater (on a tie, and when either is a NaN).
 template <class B>
 B maxOf(const B& a, const B& b) {
   return xsimd::select(a < b, b, a);
@@ -148,7 +149,8 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
                         xsimd::select(held, zero, maxOf(biasRate * separation, lowestBias))),
           xsimd::select(plain, one, massScale), xsimd::select(plain, zero, impulseScale)};
     };
-    B normalImpulse[4], tangentImpulse0[4], tangentImpulse1[4];
+    B normalImpulse[kMaxLanePoints], tangentImpulse0[kMaxLanePoints],
+        tangentImpulse1[kMaxLanePoints];
     for (std::size_t i = 0; i < pointCount; ++i) {
       normalImpulse[i] = load<B>(points[i].normalImpulse, first);
       tangentImpulse0[i] = load<B>(points[i].tangentImpulse0, first);

@@ -664,6 +664,7 @@ void ImpulseSolver::buildLanes() {
 }
 
 void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
+  static_assert(collision::kMaxManifoldPoints <= kMaxLanePoints);
   sweep_.push_back({static_cast<std::uint32_t>(batches_.size()), true});
   LaneBatch& batch = batches_.emplace_back();
   batch.lanes = static_cast<std::uint32_t>(members.size());
