@@ -97,7 +97,7 @@ bool Broadphase::gridPairs(bool useFat, std::size_t limit, std::vector<FatPair>&
     }
     return true;
   };
-  const auto pairs = [&](std::uint32_t p, std::uint32_t q) {
+  const auto makePair = [&](std::uint32_t p, std::uint32_t q) {
     return proxies_[q].id > proxies_[p].id && boxOf(p).overlaps(boxOf(q)) &&
            accepts(proxies_[p], proxies_[q]);
   };
@@ -106,13 +106,13 @@ bool Broadphase::gridPairs(bool useFat, std::size_t limit, std::vector<FatPair>&
     const Aabb& box = boxOf(p);
     if (largestExtent(box) > 4.0 * cell) {
       for (const std::uint32_t q : order_) {
-        if (pairs(p, q)) gridCandidates_.push_back(q);
+        if (makePair(p, q)) gridCandidates_.push_back(q);
       }
       if (!emit(p)) return false;
       continue;
     }
     for (const std::uint32_t q : largeProxies_) {
-      if (pairs(p, q)) gridCandidates_.push_back(q);
+      if (makePair(p, q)) gridCandidates_.push_back(q);
     }
     const CellRange r = rangeOf(box);
     for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) {
@@ -122,7 +122,7 @@ bool Broadphase::gridPairs(bool useFat, std::size_t limit, std::vector<FatPair>&
                                      GridEntry{x, y, z, 0}, byCell);
           for (; it != gridEntries_.end() && it->x == x && it->y == y && it->z == z; ++it) {
             const std::uint32_t q = it->slot;
-            if (!pairs(p, q)) continue;
+            if (!makePair(p, q)) continue;
             // Two boxes that overlap share every cell their overlap reaches into; the pair is
             // taken in the one that holds the overlap's lowest corner, and so only once.
             const Aabb& other = boxOf(q);

@@ -221,8 +221,9 @@ void CollisionWorld::update() {
   cacheStats_ = {};
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
+  // Its room stays from step to step (it is the last update's manifolds_), so push_back rarely
+  // grows it.
   fresh.clear();
-  ::tumble::detail::reserveGrowing(fresh, std::min(pairCount, manifoldLimit));
   for (std::size_t i = 0; i < pairCount; ++i) {
     if (fresh.size() == manifoldLimit) {
       budget_.manifoldsLimited = true;

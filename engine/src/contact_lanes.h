@@ -40,7 +40,9 @@ struct LaneBatch {
   LaneVec normal, tangent0, tangent1;
   LaneRow centreRow;
   LaneScalar friction, splitDepth, inverseMassA, inverseMassB;
-  LaneScalar dynamicA, dynamicB;  // 1 where the body is dynamic (written), 0 where it is not
+  // 1 where the body is dynamic, the only kind the passes write; 0 elsewhere and in lanes out
+  // of use.
+  LaneScalar dynamicA, dynamicB;
   LaneScalar centreSeparation, centreMass;
   LaneScalar centreBiasRate, centreMassScale, centreImpulseScale;  // the centre row's Softness
   // Each lane's bodies, for the whole step: velocities (read, and written where dynamic), and
@@ -54,7 +56,6 @@ struct LaneBatch {
   const double* turnA[kLanes];
   const double* shiftB[kLanes];
   const double* turnB[kLanes];
-  bool writesA[kLanes], writesB[kLanes];
   std::uint32_t constraint[kLanes];  // into ImpulseSolver::constraints_
   std::uint32_t lanes = 0;           // lanes in use, from the first
   std::uint32_t pointCount = 0;      // of every constraint of the batch

@@ -40,15 +40,16 @@ template <class B>
 V3<B> gather(const double* const* from, std::size_t first) {
   return gather<B>(from, first, std::make_index_sequence<B::size>());
 }
+// Back to the bodies of the lanes in use whose `dynamic` is set: the others are not written.
 template <class B>
-void scatter(const V3<B>& v, double* const* to, const bool* writes, std::size_t first,
+void scatter(const V3<B>& v, double* const* to, const LaneScalar& dynamic, std::size_t first,
              std::size_t lanes) {
   alignas(64) double x[B::size], y[B::size], z[B::size];
   v.x.store_aligned(x);
   v.y.store_aligned(y);
   v.z.store_aligned(z);
   for (std::size_t lane = 0; lane < B::size && first + lane < lanes; ++lane) {
-    if (!writes[first + lane]) continue;
+    if (dynamic.lane[first + lane] == 0.0) continue;
     double* body = to[first + lane];
     body[0] = x[lane];
     body[1] = y[lane];
@@ -106,6 +107,20 @@ struct Lanes {
   B rowVelocity(const V3<B>& direction, const V3<B>& crossA, const V3<B>& crossB) const {
     return dot(direction, linearB - linearA) + dot(crossB, angularB) - dot(crossA, angularA);
   }
+
+  /// The bodies of lanes first to first + B::size of `batch`.
+  static Lanes gather(const LaneBatch& batch, std::size_t first) {
+    const B zero(0.0);
+    return {lanes::gather<B>(batch.linearA, first), lanes::gather<B>(batch.angularA, first),
+            lanes::gather<B>(batch.linearB, first), lanes::gather<B>(batch.angularB, first),
+            load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+  }
+  void scatter(const LaneBatch& batch, std::size_t first) const {
+    lanes::scatter(linearA, batch.linearA, batch.dynamicA, first, batch.lanes);
+    lanes::scatter(angularA, batch.angularA, batch.dynamicA, first, batch.lanes);
+    lanes::scatter(linearB, batch.linearB, batch.dynamicB, first, batch.lanes);
+    lanes::scatter(angularB, batch.angularB, batch.dynamicB, first, batch.lanes);
+  }
 };
 
 template <class A>
@@ -119,9 +134,7 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
   const B inverseH(pass.inverseH), lowestBias(-pass.maxPushVelocity);
   const Mask all = zero == zero;
   for (std::size_t first = 0; first < batch.lanes; first += width) {
-    Lanes<B> v{gather<B>(batch.linearA, first),        gather<B>(batch.angularA, first),
-               gather<B>(batch.linearB, first),        gather<B>(batch.angularB, first),
-               load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+    Lanes<B> v = Lanes<B>::gather(batch, first);
     const V3<B> turnA = gather<B>(batch.turnA, first), turnB = gather<B>(batch.turnB, first);
     const V3<B> normal = load<B>(batch.normal, first);
     // motionSincePrepare: (b.shift - a.shift).dot(c.normal)
@@ -239,10 +252,7 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
       tangentImpulse0[i].store_aligned(points[i].tangentImpulse0.lane + first);
       tangentImpulse1[i].store_aligned(points[i].tangentImpulse1.lane + first);
     }
-    scatter(v.linearA, batch.linearA, batch.writesA, first, batch.lanes);
-    scatter(v.angularA, batch.angularA, batch.writesA, first, batch.lanes);
-    scatter(v.linearB, batch.linearB, batch.writesB, first, batch.lanes);
-    scatter(v.angularB, batch.angularB, batch.writesB, first, batch.lanes);
+    v.scatter(batch, first);
   }
 }
 
@@ -251,11 +261,8 @@ template <class A>
 void warmStartBatch(const LaneBatch& batch, const LanePoint* points) {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t width = B::size;
-  const B zero(0.0);
   for (std::size_t first = 0; first < batch.lanes; first += width) {
-    Lanes<B> v{gather<B>(batch.linearA, first),        gather<B>(batch.angularA, first),
-               gather<B>(batch.linearB, first),        gather<B>(batch.angularB, first),
-               load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+    Lanes<B> v = Lanes<B>::gather(batch, first);
     const V3<B> normal = load<B>(batch.normal, first);
     const V3<B> tangent0 = load<B>(batch.tangent0, first);
     const V3<B> tangent1 = load<B>(batch.tangent1, first);
@@ -281,10 +288,7 @@ void warmStartBatch(const LaneBatch& batch, const LanePoint* points) {
                                 j1 * load<B>(p.rows[1].angularB, first) +
                                 j2 * load<B>(p.rows[2].angularB, first)));
     }
-    scatter(v.linearA, batch.linearA, batch.writesA, first, batch.lanes);
-    scatter(v.angularA, batch.angularA, batch.writesA, first, batch.lanes);
-    scatter(v.linearB, batch.linearB, batch.writesB, first, batch.lanes);
-    scatter(v.angularB, batch.angularB, batch.writesB, first, batch.lanes);
+    v.scatter(batch, first);
   }
 }
 

@@ -640,7 +640,7 @@ void ImpulseSolver::buildLanes() {
     };
     for (std::uint32_t index = begin; index < end; ++index) {
       const Constraint& c = constraints_[index];
-      if (c.rollingResistance > 0.0 || c.spinningFriction > 0.0) {
+      if (c.rollingResistance > 0.0 || c.spinningFriction > 0.0 || c.pointCount == 0) {
         sweep_.push_back({index, false});
         continue;
       }
@@ -678,7 +678,6 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
     batch.linearA[lane] = batch.angularA[lane] = batch.linearB[lane] = batch.angularB[lane] =
         const_cast<double*>(idle);
     batch.shiftA[lane] = batch.turnA[lane] = batch.shiftB[lane] = batch.turnB[lane] = idle;
-    batch.writesA[lane] = batch.writesB[lane] = false;
   }
   for (std::size_t lane = 0; lane < members.size(); ++lane) {
     Constraint& c = constraints_[members[lane]];
@@ -691,8 +690,6 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
     batch.turnA[lane] = motion_[c.slotA].turn.data();
     batch.shiftB[lane] = motion_[c.slotB].shift.data();
     batch.turnB[lane] = motion_[c.slotB].turn.data();
-    batch.writesA[lane] = c.a->isDynamic();
-    batch.writesB[lane] = c.b->isDynamic();
     setLane(batch.normal, lane, c.normal);
     setLane(batch.tangent0, lane, c.tangent[0]);
     setLane(batch.tangent1, lane, c.tangent[1]);
