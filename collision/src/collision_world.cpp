@@ -1,6 +1,7 @@
 #include "tumble/collision/collision_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <string>
@@ -29,8 +30,12 @@ namespace {
 constexpr std::size_t kPairsPerTask = 16;
 
 // One candidate pair's manifold from the narrowphase into `out`, unless a cheap bound shows the
-// pair apart first. Reads only the pair and writes only `out`, so pairs may run in any order.
-PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out) {
+// pair apart first; `apartBy` gets the gap FCL measured when it found the pair apart beyond the
+// margin, else NaN. Reads only the pair and writes only its outputs, so pairs may run in any
+// order.
+PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out,
+                      double& apartBy) {
+  apartBy = std::numeric_limits<double>::quiet_NaN();
   const Collider& ca = *pair.colliderA;
   const Collider& cb = *pair.colliderB;
   if (detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
@@ -38,7 +43,7 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manif
     return PairOutcome::Separated;
   }
   std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,
-                                                     *cb.fcl, cb.worldPose, margin);
+                                                     *cb.fcl, cb.worldPose, margin, &apartBy);
   if (!m) return PairOutcome::Apart;
   m->a = pair.a;
   m->b = pair.b;
@@ -180,7 +185,9 @@ void CollisionWorld::update() {
       room.resize(room.capacity());
     }
   };
-  std::size_t old = 0;  // manifolds_ is sorted by (a, b) as rawPairs is: one merge walk
+  std::size_t old = 0;       // manifolds_ is sorted by (a, b) as rawPairs is: one merge walk
+  std::size_t oldApart = 0;  // and so is apartPairs
+  const std::vector<detail::ApartPair>& apart = impl.apartPairs;
   for (std::size_t i = 0; i < pairCount; ++i) {
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
     // The merge walks here and below rely on the broadphase's order.
@@ -192,6 +199,12 @@ void CollisionWorld::update() {
     }
     const bool known =
         old < manifolds_.size() && manifolds_[old].a == pair.a && manifolds_[old].b == pair.b;
+    while (oldApart < apart.size() &&
+           std::pair{apart[oldApart].a, apart[oldApart].b} < std::pair{pair.a, pair.b}) {
+      ++oldApart;
+    }
+    const bool knownApart =
+        oldApart < apart.size() && apart[oldApart].a == pair.a && apart[oldApart].b == pair.b;
     const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
     if (known) roomFor(impl.refreshedRoom, refreshed + 1);
     if (known &&
@@ -204,18 +217,37 @@ void CollisionWorld::update() {
                 ContactPoint{});
       outcomes[i] = PairOutcome::Reused;
       slots[i] = static_cast<std::uint32_t>(refreshed++);
+    } else if (knownApart && detail::stillApart(apart[oldApart], pair.colliderA->cache,
+                                                pair.colliderB->cache, margin)) {
+      outcomes[i] = PairOutcome::KeptApart;
+      slots[i] = static_cast<std::uint32_t>(oldApart);
     } else {
       slots[i] = static_cast<std::uint32_t>(misses.size());
       misses.push_back({i, margin});
     }
   }
   roomFor(impl.builtRoom, misses.size());
+  impl.missGaps.resize(misses.size());
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const auto [i, margin] = misses[k];
-      outcomes[i] = buildPair(impl.rawPairs[i], margin, impl.builtRoom[k]);
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, impl.builtRoom[k], impl.missGaps[k]);
     }
   });
+
+  // The pairs lying apart with a known gap, for the next update: an entry kept stays as it was
+  // measured, so the motion it allows is counted from then.
+  std::vector<detail::ApartPair>& apartNow = impl.spareApartPairs;
+  apartNow.clear();
+  for (std::size_t i = 0; i < pairCount; ++i) {
+    if (outcomes[i] == PairOutcome::KeptApart) {
+      apartNow.push_back(apart[slots[i]]);
+    } else if (outcomes[i] == PairOutcome::Apart && std::isfinite(impl.missGaps[slots[i]])) {
+      const detail::Broadphase::Pair& pair = impl.rawPairs[i];
+      apartNow.push_back(detail::recordApart(pair.a, pair.b, pair.colliderA->worldPose,
+                                             pair.colliderB->worldPose, impl.missGaps[slots[i]]));
+    }
+  }
 
   candidates_.clear();
   cacheStats_ = {};
@@ -234,6 +266,7 @@ void CollisionWorld::update() {
     const PairOutcome outcome = outcomes[i];
     if (outcome == PairOutcome::Reused) ++cacheStats_.reused;
     if (outcome == PairOutcome::Separated) ++cacheStats_.separated;
+    if (outcome == PairOutcome::KeptApart) ++cacheStats_.keptApart;
     if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++cacheStats_.narrowphase;
     if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
     const Manifold& m =
@@ -270,6 +303,7 @@ void CollisionWorld::update() {
     end_.push_back(event(manifolds_[old++]));
   }
   std::swap(manifolds_, fresh);
+  impl.apartPairs.swap(apartNow);
 }
 
 std::optional<RayHit> CollisionWorld::rayCast(const Vec3& origin, const Vec3& direction,

@@ -48,6 +48,7 @@ struct Collider {
 enum class PairOutcome : std::uint8_t {
   Reused,     ///< the cached manifold still holds: refreshed from its anchors
   Separated,  ///< a cheap bound shows the pair apart beyond the margin: no narrowphase
+  KeptApart,  ///< found apart before and has not moved enough to close the gap: no narrowphase
   Apart,      ///< the narrowphase found no contact within the margin
   Built,      ///< the narrowphase built a manifold
 };
@@ -101,8 +102,16 @@ struct CollisionWorld::Impl {
   /// needs one too). They only grow: resizing down and up again would construct every manifold
   /// anew each step, hundreds of megabytes in a 100,000-body pile.
   std::vector<Manifold> refreshedRoom, builtRoom;
-  /// Per candidate pair of the update in progress: its slot in refreshedRoom or builtRoom.
+  /// Per candidate pair of the update in progress: its slot in refreshedRoom or builtRoom, or in
+  /// apartPairs for a pair kept apart.
   std::vector<std::uint32_t> pairSlots;
+  /// Per cache miss of the update in progress: the gap FCL measured if it found the pair apart
+  /// beyond the margin, else NaN.
+  std::vector<double> missGaps;
+  /// The candidate pairs of the last update that lay apart with a measured gap, sorted by (a, b);
+  /// and the room the update in progress fills in their place. Not part of the contact state:
+  /// an entry only ever skips a narrowphase that would have found the same (detail::stillApart).
+  std::vector<detail::ApartPair> apartPairs, spareApartPairs;
   tumble::detail::Workers workers;
 
   /// The shape-derived fields of a collider whose shape is set.

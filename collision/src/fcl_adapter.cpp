@@ -94,12 +94,19 @@ constexpr double kProbeDepth = 1e-4;
 /// treated as touching.
 std::optional<FclContact> gapContact(const FclShape& a, const fcl::Transform3d& tfA,
                                      const FclShape& b, const fcl::Transform3d& tfB,
-                                     const Pose& poseA, const Pose& poseB, double margin) {
+                                     const Pose& poseA, const Pose& poseB, double margin,
+                                     FclApart* apart) {
   fcl::DistanceRequestd request(true, false);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
   fcl::distance(a.geometry.get(), tfA, b.geometry.get(), tfB, request, result);
   if (!std::isfinite(result.min_distance) || result.min_distance > margin) {
+    if (apart && std::isfinite(result.min_distance)) {
+      const Vec3 delta = result.nearest_points[1] - result.nearest_points[0];
+      apart->gap = result.min_distance;
+      apart->direction =
+          delta.allFinite() && delta.norm() > 0.0 ? delta.normalized() : Vec3::Zero();
+    }
     return std::nullopt;
   }
   const double gap = std::max(0.0, result.min_distance);
@@ -151,7 +158,7 @@ std::optional<FclContact> gapContact(const FclShape& a, const fcl::Transform3d& 
 }  // namespace
 
 std::optional<FclContact> fclContact(const FclShape& a, const Pose& poseA, const FclShape& b,
-                                     const Pose& poseB, double margin) {
+                                     const Pose& poseB, double margin, FclApart* apart) {
   const fcl::Transform3d tfA = a.transform(poseA);
   const fcl::Transform3d tfB = b.transform(poseB);
 
@@ -192,7 +199,7 @@ std::optional<FclContact> fclContact(const FclShape& a, const Pose& poseA, const
     return contact;
   }
   if (margin > 0.0) {
-    return gapContact(a, tfA, b, tfB, poseA, poseB, margin);
+    return gapContact(a, tfA, b, tfB, poseA, poseB, margin, apart);
   }
   return std::nullopt;
 }

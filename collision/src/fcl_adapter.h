@@ -40,9 +40,16 @@ struct FclContact {
   Vec3 point = Vec3::Zero();    ///< m, world, midway between the surfaces
 };
 
+/// What FCL's distance said of a pair it found apart beyond the margin.
+struct FclApart {
+  double gap = 0.0;               ///< m, GJK's distance: an upper bound, at times millimetres high
+  Vec3 direction = Vec3::Zero();  ///< unit, from A's nearest point to B's; zero if they give none
+};
+
 /// Overlap (FCL collide, GJK/MPR with libccd) or, failing that and with margin > 0, a gap up to
 /// `margin` (FCL signed distance with libccd). `poseA`, `poseB` are the shapes' own frames.
+/// When FCL measured the pair apart beyond the margin, `*apart` (if given) is set to what it said.
 std::optional<FclContact> fclContact(const FclShape& a, const Pose& poseA, const FclShape& b,
-                                     const Pose& poseB, double margin);
+                                     const Pose& poseB, double margin, FclApart* apart = nullptr);
 
 }  // namespace tumble::collision::detail

@@ -1,5 +1,8 @@
 #include "tumble/collision/narrow_phase.h"
 
+#include <cmath>
+#include <limits>
+
 #include "fcl_adapter.h"
 #include "manifold_build.h"
 #include "narrow_phase_detail.h"
@@ -9,10 +12,49 @@
 namespace tumble::collision {
 namespace detail {
 
+namespace {
+
+/// FCL's distance is GJK's, an upper bound that can stop millimetres high for a pair of cones
+/// (two cones 19.2 mm apart, by the support functions, were reported 24.5 mm apart, beyond a 2 cm
+/// margin), while the separation along any direction is a lower bound. So FCL's "apart" is
+/// believed when the separation along its own direction clears the margin; otherwise the
+/// direction of largest separation near it settles the question, and a contact within the
+/// margin is returned. `*apartBy` gets the lower bound when the pair is apart.
+std::optional<FclContact> checkApart(const Shape& a, const Pose& poseA, const Shape& b,
+                                     const Pose& poseB, const FclApart& apart, double margin,
+                                     double* apartBy) {
+  if (apart.direction == Vec3::Zero()) {
+    return std::nullopt;  // nothing to check it by; FCL is taken at its word, with no bound
+  }
+  const double separation = -overlapAlong(a, poseA, b, poseB, apart.direction);
+  if (separation > margin) {
+    if (apartBy) *apartBy = separation;
+    return std::nullopt;
+  }
+  double overlap = 0.0;
+  const Vec3 normal = leastOverlapNear(a, poseA, b, poseB, apart.direction, overlap);
+  if (-overlap > margin) {
+    if (apartBy) *apartBy = -overlap;
+    return std::nullopt;
+  }
+  FclContact contact;
+  contact.normal = normal;
+  contact.depth = overlap;
+  contact.point = 0.5 * (poseA.position + poseB.position);
+  return contact;
+}
+
+}  // namespace
+
 std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA,
                                        const Shape& b, const FclShape& fb, const Pose& poseB,
-                                       double margin) {
-  std::optional<FclContact> contact = fclContact(fa, poseA, fb, poseB, margin);
+                                       double margin, double* apartBy) {
+  FclApart apart;
+  apart.gap = std::numeric_limits<double>::quiet_NaN();
+  std::optional<FclContact> contact = fclContact(fa, poseA, fb, poseB, margin, &apart);
+  if (!contact && std::isfinite(apart.gap)) {
+    contact = checkApart(a, poseA, b, poseB, apart, margin, apartBy);
+  }
   if (!contact) {
     return std::nullopt;
   }

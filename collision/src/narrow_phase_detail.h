@@ -9,9 +9,11 @@
 
 namespace tumble::collision::detail {
 
-/// Anchors are in the shapes' own frames; ids are 0..count-1.
+/// Anchors are in the shapes' own frames; ids are 0..count-1. When the pair is certainly apart
+/// beyond the margin, `*apartBy` (if given) is set to a lower bound on its gap (m) that exceeds
+/// the margin.
 std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA,
                                        const Shape& b, const FclShape& fb, const Pose& poseB,
-                                       double margin);
+                                       double margin, double* apartBy = nullptr);
 
 }  // namespace tumble::collision::detail

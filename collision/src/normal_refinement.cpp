@@ -18,9 +18,10 @@ namespace {
 
 constexpr int kMaxMoves = 64;
 
-/// Pattern search on the unit sphere for the direction of least overlap near `start`: the
-/// overlap along a direction is the support function of the shapes' Minkowski difference, whose
-/// minimum over directions is the penetration depth (or minus the distance).
+}  // namespace
+
+// The overlap along a direction is the support function of the shapes' Minkowski difference,
+// whose minimum over directions is the penetration depth (or minus the distance).
 Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
                       const Vec3& start, double& overlap) {
   Vec3 n = start;
@@ -46,8 +47,6 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
   }
   return n;
 }
-
-}  // namespace
 
 FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
                         FclContact contact) {

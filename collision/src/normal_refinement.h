@@ -13,6 +13,11 @@ namespace tumble::collision::detail {
 double overlapAlong(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
                     const Vec3& normal);
 
+/// Pattern search on the unit sphere, from `start`, for the direction of least overlap (for a
+/// separated pair: of largest separation) near it; `overlap` gets the overlap along it.
+Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
+                      const Vec3& start, double& overlap);
+
 /// `contact` with a better normal where one is found. MPR's depth is right but its direction
 /// can be degrees off: a cone standing on a box got a normal tilted 10 degrees at 0.1 mm
 /// overlap (and lost its footprint for a step); a box touching a cone's slant one 15 degrees

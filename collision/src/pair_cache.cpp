@@ -43,6 +43,31 @@ Vec3 inverseOrigin(const Pose& relative) {
   return relative.orientation.conjugate() * (-relative.position);
 }
 
+/// How the pair's relative pose has changed since it was `relative` (B's frame in A's).
+struct PoseChange {
+  double angle;  ///< rad, the relative turn
+  Vec3 centres;  ///< m, world, from A's frame origin to B's now
+  /// m: how far B's origin moved in A's frame, plus the turn times B's reach: no point of B moved
+  /// further relative to A.
+  double movedB;
+};
+
+PoseChange poseChangeSince(const Pose& relative, const CacheGeometry& a, const CacheGeometry& b) {
+  const Quat turn = a.worldPose.orientation.conjugate() * b.worldPose.orientation;
+  const double angle = rotationAngle(relative.orientation.conjugate() * turn);
+  const Vec3 centres = b.worldPose.position - a.worldPose.position;
+  const Vec3 originB = a.worldRotation.transpose() * centres;
+  return {angle, centres, (originB - relative.position).norm() + angle * b.reach};
+}
+
+/// The same seen from B: how far A's origin moved in B's frame, plus the turn times `reachA`.
+/// When A is a small body on a large B, this is the tighter bound.
+double movedA(const Pose& relative, const PoseChange& change, const CacheGeometry& b,
+              double reachA) {
+  const Vec3 originA = b.worldRotation.transpose() * -change.centres;
+  return (originA - inverseOrigin(relative)).norm() + change.angle * reachA;
+}
+
 }  // namespace
 
 bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
@@ -57,29 +82,21 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
   if (!(tolerance > 0.0)) {
     return false;
   }
-  const Quat turn = a.worldPose.orientation.conjugate() * b.worldPose.orientation;
-  const double angle = rotationAngle(build.relativePose.orientation.conjugate() * turn);
+  const PoseChange change = poseChangeSince(build.relativePose, a, b);
+  const double angle = change.angle;
   if (!(angle <= kPairCacheAngle)) {
     return false;
   }
-  // How far a point of B moved in A's frame, bounded two ways: B's origin moved plus the turn
-  // times B's reach; or A's origin seen from B plus the turn times A's reach, plus what turning
-  // the frame does to the gap vector between the anchors (at most margin plus depth long). The
-  // second is the tight one when A is a small body on a large one.
-  const Vec3 centres = b.worldPose.position - a.worldPose.position;
-  const Vec3 originB = a.worldRotation.transpose() * centres;
-  const double movedB = (originB - build.relativePose.position).norm() + angle * b.reach;
+  // How far a point of B moved in A's frame, bounded two ways: as seen from A; or as seen from B,
+  // plus what turning the frame does to the gap vector between the anchors (at most margin plus
+  // depth long).
   double longest = margin;
   for (const ContactPoint& p : cached.contacts()) {
     longest = std::max(longest, margin + std::abs(p.depth));
   }
-  if (!(movedB <= tolerance)) {
-    const Vec3 originA = b.worldRotation.transpose() * -centres;
-    const double movedA =
-        (originA - inverseOrigin(build.relativePose)).norm() + angle * (a.reach + longest);
-    if (!(movedA <= tolerance)) {
-      return false;
-    }
+  if (!(change.movedB <= tolerance) &&
+      !(movedA(build.relativePose, change, b, a.reach + longest) <= tolerance)) {
+    return false;
   }
 
   const Vec3 normal = (a.worldRotation * build.normalInA).normalized();
@@ -118,6 +135,23 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     q.tangentImpulse = {friction.dot(out.tangent1), friction.dot(out.tangent2)};
   }
   return out.pointCount > 0;
+}
+
+ApartPair recordApart(ColliderId a, ColliderId b, const Pose& shapeA, const Pose& shapeB,
+                      double gap) {
+  return {a, b, shapeA.inverse() * shapeB, gap};
+}
+
+bool stillApart(const ApartPair& apart, const CacheGeometry& a, const CacheGeometry& b,
+                double margin) {
+  // The distance between two sets shrinks by no more than any point of one moves relative to
+  // the other, and either set may be taken as the one standing still.
+  const double clearance = apart.gap - margin - kApartSlack;
+  if (!(clearance > 0.0)) {
+    return false;
+  }
+  const PoseChange change = poseChangeSince(apart.relativePose, a, b);
+  return change.movedB < clearance || movedA(apart.relativePose, change, b, a.reach) < clearance;
 }
 
 }  // namespace tumble::collision::detail

@@ -1,6 +1,8 @@
 #pragma once
 // The pair cache: a manifold whose two colliders have hardly moved relative to each other since
-// the narrowphase built it is refreshed from its anchors instead of being built again.
+// the narrowphase built it is refreshed from its anchors instead of being built again; a pair the
+// narrowphase found apart stays apart, without asking it again, until its colliders have moved
+// relative to each other by the gap's excess over the margin.
 
 #include "tumble/collision/manifold.h"
 #include "tumble/collision/shape.h"
@@ -36,5 +38,30 @@ void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double mar
 /// new tangents) as matching would carry them, since every point is its old self.
 bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
                       double margin, Manifold& out);
+
+/// m: what a gap FCL measured may be off by and still be trusted to keep a pair apart. FCL's GJK
+/// stops within 1e-6 m of the distance; a hundred times that leaves no doubt, and in a pile
+/// whose apart pairs lie centimetres apart it costs nothing.
+inline constexpr double kApartSlack = 1e-4;
+
+/// A candidate pair the narrowphase found apart beyond its margin, and the gap it measured.
+struct ApartPair {
+  ColliderId a = 0;   ///< the lower id
+  ColliderId b = 0;   ///< the higher id
+  Pose relativePose;  ///< B's shape frame in A's shape frame when the gap was measured
+  double gap = 0.0;   ///< m
+};
+
+/// The pair (a, b), whose shapes are at these poses, found `gap` apart.
+ApartPair recordApart(ColliderId a, ColliderId b, const Pose& shapeA, const Pose& shapeB,
+                      double gap);
+
+/// Whether the narrowphase would certainly find `apart`'s pair apart beyond `margin` at the
+/// colliders' current poses: no point of either has moved relative to the other by as much as the
+/// gap exceeds the margin (less kApartSlack). Only a certainty skips the narrowphase, so the
+/// answer never depends on whether the entry is there: a world restored from a snapshot, which
+/// holds none, goes on exactly as the saved one.
+bool stillApart(const ApartPair& apart, const CacheGeometry& a, const CacheGeometry& b,
+                double margin);
 
 }  // namespace tumble::collision::detail

@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "contact_checks.h"
 #include "geometry_oracle.h"
@@ -451,6 +453,33 @@ TEST(CollisionConeCone, CoincidentAndTouching) {
   EXPECT_GT(m.maxDepth(), 0.0);
   checkPair(kCone, at(Vec3::Zero()), kCone, at(Vec3(0, 1.0, 0)), cone(Vec3::UnitY(), 0.0, 1, 1),
             0.01);
+}
+
+TEST(CollisionConeCone, APairWithinTheMarginIsReportedWhereGjkPutsItBeyond) {
+  // Two cones of a pile: FCL's GJK distance put them 24.5 mm apart, beyond the 2 cm margin,
+  // while they are 19.2 mm apart.
+  const Shape a = Cone{0.211, 0.44};
+  const Shape b = Cone{0.283, 0.367};
+  const Pose poseA = at(Vec3(-0.86335334584689805, 0.09486102243568352, -0.56323950390757638),
+                        Quat(-0.50786108940210928, -0.10065200416721784, -0.16160745826391584,
+                             -0.84013648734113544));
+  const Pose poseB = at(Vec3(-0.54226210164132382, 0.42451763809106358, -0.1543706084969092),
+                        Quat(-0.62206110572597328, -0.28515074537345519, 0.0046367324726428105,
+                             0.7291827849503304));
+  const std::optional<Manifold> m = collide(a, poseA, b, poseB, 0.02);
+  ASSERT_TRUE(m);
+  // Each point pairs a point of A's surface with one of B's, the gap between them along the
+  // normal; the nearest of B's is within the margin of A by the oracle.
+  double nearest = 1e300;
+  for (const ContactPoint& p : m->contacts()) {
+    const Vec3 onA = poseA.transformPoint(p.localA);
+    const Vec3 onB = poseB.transformPoint(p.localB);
+    EXPECT_NEAR(signedDistance(a, poseA, onA), 0.0, 1e-6);
+    EXPECT_NEAR(signedDistance(b, poseB, onB), 0.0, 1e-6);
+    nearest = std::min(nearest, signedDistance(a, poseA, onB));
+  }
+  EXPECT_LT(nearest, 0.0195);
+  EXPECT_NEAR(m->maxDepth(), -nearest, kConeDepth);
 }
 
 TEST(CollisionSphereSphere, NothingWhenApart) {

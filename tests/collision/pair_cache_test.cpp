@@ -1,7 +1,8 @@
 // The pair cache: a manifold reused while its pair hardly moved must agree with the one the
 // narrowphase would build at the same poses, in the motions where a stale one would hurt (a
 // turning box, a cone rolling on its rim, a sphere rolling over an edge); a pair that moved past
-// the tolerance is built again; the record survives a rollback.
+// the tolerance is built again; the record survives a rollback. A pair found apart is not asked
+// again until it could have closed the gap, and skipping it never changes an answer.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 
 #include "geometry_oracle.h"
@@ -321,6 +323,118 @@ TEST(CollisionPairCache, ASeparatedCandidateSkipsTheNarrowphaseOnlyWhenClearlyAp
   EXPECT_EQ(world.pairCacheStats().narrowphase, 1u);
   ASSERT_EQ(world.manifolds().size(), 1u);
   EXPECT_NEAR(world.manifolds()[0].maxDepth(), -0.015, 1e-6);
+}
+
+// A sphere off a cone's slant near the apex, where the cone's bounding box is loose, so that the
+// cheap bound cannot rule the pair out and the narrowphase has to measure the gap.
+struct SphereOffASlant {
+  const Shape cone = Cone{0.5, 1.0};
+  const Shape ball = Sphere{0.2};
+  // The slant's outward normal, (h, r) / L, and a point 80% of the way from the rim to the apex.
+  const Vec3 normal = Vec3(1.0, 0.5, 0.0).normalized();
+  const Vec3 onSlant = Vec3(0.1, 0.3, 0.0);
+
+  Pose ballAt(double gap) const { return at(onSlant + (0.2 + gap) * normal); }
+};
+
+TEST(CollisionPairCache, APairFoundApartIsAskedAgainOnlyOnceItCouldHaveClosedTheGap) {
+  const SphereOffASlant scene;
+  CollisionWorld world;  // margin 2 cm
+  const ColliderId cone = world.add(moving(scene.cone, at(Vec3::Zero())));
+  ColliderDef ballDef = moving(scene.ball, scene.ballAt(0.04));
+  ballDef.owner = 3;
+  const ColliderId ball = world.add(ballDef);
+  const auto update = [&](double gap) {
+    world.setBodyPose(ball, scene.ballAt(gap));
+    world.update();
+    return world.pairCacheStats();
+  };
+  // 4 cm apart: measured once, then kept apart while it stays.
+  EXPECT_EQ(update(0.04).narrowphase, 1u);
+  EXPECT_EQ(world.findManifold(cone, ball), nullptr);
+  EXPECT_EQ(update(0.04).keptApart, 1u);
+  // 1.5 cm nearer, 2.5 cm apart: the gap exceeds the margin by 2 cm, so still kept.
+  const PairCacheStats nearer = update(0.025);
+  EXPECT_EQ(nearer.keptApart, 1u);
+  EXPECT_EQ(world.findManifold(cone, ball), nullptr);
+  // 2.5 cm nearer than when measured: it could be within the margin, so it is measured, and is.
+  const PairCacheStats inside = update(0.015);
+  EXPECT_EQ(inside.keptApart, 0u);
+  ASSERT_NE(world.findManifold(cone, ball), nullptr);
+  EXPECT_NEAR(world.findManifold(cone, ball)->maxDepth(), -0.015, kDepthTolerance);
+}
+
+/// Whether two manifold lists are the same to the bit in everything a later update reads.
+::testing::AssertionResult sameManifolds(const std::vector<Manifold>& x,
+                                         const std::vector<Manifold>& y) {
+  if (x.size() != y.size()) {
+    return ::testing::AssertionFailure() << x.size() << " vs " << y.size() << " manifolds";
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Manifold& m = x[i];
+    const Manifold& n = y[i];
+    bool same =
+        m.a == n.a && m.b == n.b && m.normal == n.normal && m.pointCount == n.pointCount &&
+        m.build.relativePose.position == n.build.relativePose.position &&
+        m.build.relativePose.orientation.coeffs() == n.build.relativePose.orientation.coeffs() &&
+        m.build.margin == n.build.margin;
+    for (std::size_t k = 0; same && k < m.pointCount; ++k) {
+      const ContactPoint& p = m.points[k];
+      const ContactPoint& q = n.points[k];
+      same = p.localA == q.localA && p.localB == q.localB && p.depth == q.depth && p.id == q.id &&
+             p.age == q.age;
+    }
+    if (!same) {
+      return ::testing::AssertionFailure()
+             << "manifold " << i << " (" << m.a << ", " << m.b << ") differs";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(CollisionPairCache, KeepingPairsApartNeverChangesWhatAnUpdateFinds) {
+  // A cluster of cones, boxes and spheres, some touching and some a few centimetres apart,
+  // jittering by up to 30 um and 0.1 mrad an update (so that a touching pair is now reused, now
+  // built again) and now and then jumping by a centimetre, so that pairs come within the margin
+  // and leave it. Before each update the world's state is imported into a second world,
+  // which has no pairs kept apart and must find exactly what the first does.
+  CollisionWorld world;
+  std::vector<ColliderId> ids;
+  std::vector<Pose> poses;
+  const Shape shapes[3] = {Cone{0.3, 0.6}, Box{Vec3(0.25, 0.2, 0.3)}, Sphere{0.28}};
+  for (int i = 0; i < 12; ++i) {
+    const Pose pose =
+        at(Vec3(0.56 * (i % 4), 0.0, 0.56 * (i / 4)), rotation(0.4 * i, Vec3(0.3, 1.0, 0.2 * i)));
+    ColliderDef def = moving(shapes[i % 3], pose);
+    def.owner = 10 + static_cast<std::uint64_t>(i);
+    ids.push_back(world.add(def));
+    poses.push_back(pose);
+  }
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  PairCacheStats total;
+  for (int step = 0; step < 400; ++step) {
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const double reach = step % 25 == static_cast<int>(i) ? 1e-2 : 3e-5;
+      poses[i].position += reach * Vec3(unit(random), unit(random), unit(random));
+      poses[i].orientation = (rotation(1e-4 * unit(random), Vec3(unit(random), unit(random), 1.0)) *
+                              poses[i].orientation)
+                                 .normalized();
+      world.setBodyPose(ids[i], poses[i]);
+    }
+    CollisionWorld fresh;
+    fresh.importState(world.exportState());
+    world.update();
+    fresh.update();
+    ASSERT_TRUE(sameManifolds(world.manifolds(), fresh.manifolds())) << "step " << step;
+    total.keptApart += world.pairCacheStats().keptApart;
+    total.narrowphase += world.pairCacheStats().narrowphase;
+    total.reused += world.pairCacheStats().reused;
+  }
+  // The run exercised all three answers.
+  EXPECT_GT(total.keptApart, 400u);
+  EXPECT_GT(total.narrowphase, 400u);
+  EXPECT_GT(total.reused, 400u);
 }
 
 }  // namespace

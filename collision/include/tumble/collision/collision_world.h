@@ -62,6 +62,9 @@ struct PairCacheStats {
   std::size_t reused = 0;       ///< manifolds refreshed from the previous update's
   std::size_t narrowphase = 0;  ///< candidate pairs that went through the narrowphase
   std::size_t separated = 0;    ///< candidate pairs a cheap bound showed to lie beyond the margin
+  /// Candidate pairs found apart beyond the margin before that have not moved enough since to
+  /// close the gap, so the narrowphase was not asked again.
+  std::size_t keptApart = 0;
 };
 
 /// Whether the last update() reached a budget and so left contacts out.
