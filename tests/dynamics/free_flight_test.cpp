@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "support/bodies.h"
+#include "tumble/integrators.h"
+#include "tumble/mass_properties.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -152,6 +154,24 @@ TEST(FreeFlight, TheTutorialSettingsKeepTheChaptersSubsteps) {
   many.substeps = 8;
   EXPECT_NE(pushedBoxAfterOneSecond(one).orientation.coeffs(),
             pushedBoxAfterOneSecond(many).orientation.coeffs());
+}
+
+// A body in contact turns by the split rotation every substep, mostly by micro-radians, where its
+// sines and cosines come from a series rather than libm. Spun about its intermediate axis alone
+// (the middle turn of the splitting) at 0.2 rad/s, each of its turns has a half angle of 8e-4 rad,
+// near the series' limit, where a wrong term would show most: after 1,200 of them the box must
+// be where the exact rotation puts it.
+TEST(FreeFlight, ASlowSplitTurnIsTheExactRotation) {
+  const Vec3 inertia = solidCuboidMass(1.0, Vec3(0.5, 1.0, 1.5)).principalInertia;
+  const double rate = 0.2, dt = 1.0 / 60.0;
+  Quat q = Quat::Identity();
+  Vec3 omega(0.0, rate, 0.0);
+  const SplittingAxes axes = defaultSplittingAxes(inertia, 2);
+  ASSERT_EQ(axes[1], 1);  // y, the intermediate axis, turns by 0.5 dt twice a step
+  for (int i = 0; i < 600; ++i) splitFreeRotation(q, omega, inertia, dt, 2, axes);
+  const Quat exact(Eigen::AngleAxisd(rate * 600 * dt, Vec3::UnitY()));
+  EXPECT_LT((q.coeffs() - exact.coeffs()).norm(), 1e-13);
+  EXPECT_LT((omega - Vec3(0.0, rate, 0.0)).norm(), 1e-15);
 }
 
 }  // namespace
