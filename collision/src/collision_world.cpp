@@ -64,6 +64,7 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manif
 CollisionWorld::CollisionWorld(const CollisionSettings& settings)
     : settings_(settings), impl_(std::make_unique<Impl>()) {
   checkSettings(settings);
+  impl_->markedSettings = settings;
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -249,7 +250,10 @@ void CollisionWorld::update() {
     }
   }
 
-  candidates_.clear();
+  // Everything the update replaces is built aside and swapped in at the end, so that the state it
+  // replaced stays whole for undoToMark() and an exception leaves the world as it was.
+  std::vector<ContactPair>& candidates = impl.spareCandidates;
+  candidates.clear();
   cacheStats_ = {};
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
@@ -262,7 +266,7 @@ void CollisionWorld::update() {
       break;
     }
     const detail::Broadphase::Pair& pair = impl.rawPairs[i];
-    candidates_.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
+    candidates.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
     const PairOutcome outcome = outcomes[i];
     if (outcome == PairOutcome::Reused) ++cacheStats_.reused;
     if (outcome == PairOutcome::Separated) ++cacheStats_.separated;
@@ -277,16 +281,19 @@ void CollisionWorld::update() {
   }
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
-  begin_.clear();
-  persist_.clear();
-  end_.clear();
+  std::vector<ContactPair>& begin = impl.spareBegin;
+  std::vector<ContactPair>& persist = impl.sparePersist;
+  std::vector<ContactPair>& end = impl.spareEnd;
+  begin.clear();
+  persist.clear();
+  end.clear();
   auto key = [](const Manifold& m) { return std::pair{m.a, m.b}; };
   auto event = [](const Manifold& m) { return ContactPair{m.a, m.b, m.ownerA, m.ownerB}; };
   old = 0;
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     Manifold& m = fresh[i];
     while (old < manifolds_.size() && key(manifolds_[old]) < key(m)) {
-      end_.push_back(event(manifolds_[old++]));
+      end.push_back(event(manifolds_[old++]));
     }
     if (old < manifolds_.size() && key(manifolds_[old]) == key(m)) {
       // A reused manifold's points are the old ones: refreshFromCache carried them over.
@@ -294,16 +301,46 @@ void CollisionWorld::update() {
         detail::matchManifold(manifolds_[old], m, settings_);
       }
       ++old;
-      persist_.push_back(event(m));
+      persist.push_back(event(m));
     } else {
-      begin_.push_back(event(m));
+      begin.push_back(event(m));
     }
   }
   while (old < manifolds_.size()) {
-    end_.push_back(event(manifolds_[old++]));
+    end.push_back(event(manifolds_[old++]));
   }
   std::swap(manifolds_, fresh);
+  candidates_.swap(candidates);
+  begin_.swap(begin);
+  persist_.swap(persist);
+  end_.swap(end);
   impl.apartPairs.swap(apartNow);
+  impl.updatesSinceMark = std::min(impl.updatesSinceMark + 1, Impl::kNothingToUndo);
+}
+
+void CollisionWorld::markUndoPoint() {
+  impl_->updatesSinceMark = 0;
+  impl_->markedSettings = settings_;
+}
+
+bool CollisionWorld::undoToMark() {
+  Impl& impl = *impl_;
+  if (impl.updatesSinceMark >= Impl::kNothingToUndo) return false;
+  if (impl.updatesSinceMark == 1) {
+    // The state the update replaced is still whole in its spare rooms.
+    std::swap(manifolds_, impl.spareManifolds);
+    candidates_.swap(impl.spareCandidates);
+    begin_.swap(impl.spareBegin);
+    persist_.swap(impl.sparePersist);
+    end_.swap(impl.spareEnd);
+  }
+  impl.updatesSinceMark = 0;
+  if (settings_.speculativeMargin != impl.markedSettings.speculativeMargin ||
+      settings_.matchDistance != impl.markedSettings.matchDistance ||
+      settings_.matchAngle != impl.markedSettings.matchAngle) {
+    setSettings(impl.markedSettings);
+  }
+  return true;
 }
 
 std::optional<RayHit> CollisionWorld::rayCast(const Vec3& origin, const Vec3& direction,

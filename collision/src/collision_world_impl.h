@@ -112,6 +112,13 @@ struct CollisionWorld::Impl {
   /// and the room the update in progress fills in their place. Not part of the contact state:
   /// an entry only ever skips a narrowphase that would have found the same (detail::stillApart).
   std::vector<detail::ApartPair> apartPairs, spareApartPairs;
+  /// The candidates and events an update builds aside; after it, the ones it replaced.
+  std::vector<ContactPair> spareCandidates, spareBegin, sparePersist, spareEnd;
+  /// Updates since markUndoPoint() (kNothingToUndo once the state was replaced otherwise), and
+  /// the settings then.
+  static constexpr int kNothingToUndo = 2;
+  int updatesSinceMark = 0;
+  CollisionSettings markedSettings;
   tumble::detail::Workers workers;
 
   /// The shape-derived fields of a collider whose shape is set.

@@ -140,6 +140,7 @@ void CollisionWorld::restoreContactState(const ContactState& state) {
     return it == impl.colliders.end() ? nullptr : &it->second.owner;
   });
   setSettings(state.settings);  // moves the broadphase boxes back if the margin changed
+  impl_->updatesSinceMark = Impl::kNothingToUndo;  // what it replaced is not kept
   manifolds_.assign(state.manifolds.begin(), state.manifolds.end());
   candidates_.assign(state.candidates.begin(), state.candidates.end());
   begin_.assign(state.beginEvents.begin(), state.beginEvents.end());

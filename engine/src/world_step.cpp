@@ -46,10 +46,15 @@ void World::step(double dt) {
     detail::throwField("dt", dt, reason.str());
   }
   const Clock::time_point start = Clock::now();
+  // Each piece collides again, so a step of 1 s keeps its contacts as twenty of 50 ms would;
+  // damping and sleeping see the whole step, so per-frame damping stays per call.
+  const int pieces = static_cast<int>(std::ceil(dt / kLongestContactStep));
   // Everything the step may change, so that a refused step leaves no trace: the next steps then
-  // run exactly as if it had never been called.
+  // run exactly as if it had never been called. The collision world keeps the contact state one
+  // update deep, which is all a step in one piece needs; a step in several is copied.
   saveMotion();
-  collision_.saveContactState(savedContacts_);
+  collision_.markUndoPoint();
+  if (pieces > 1) collision_.saveContactState(savedContacts_);
   const StepWarnings savedWarnings = warnings_;
   const std::size_t savedPoints = solvedPoints_;
   const double savedSubstep = lastSubstep_;
@@ -57,7 +62,7 @@ void World::step(double dt) {
   const auto undo = [&] {
     restoreMotion();
     if (collidersMoved) syncColliderPoses();
-    collision_.restoreContactState(savedContacts_);
+    if (!collision_.undoToMark()) collision_.restoreContactState(savedContacts_);
     solver_->setPasses(solverPasses_);
     warnings_ = savedWarnings;
     solvedPoints_ = savedPoints;
@@ -65,9 +70,6 @@ void World::step(double dt) {
   };
   StepProfile profile;
   try {
-    // Each piece collides again, so a step of 1 s keeps its contacts as twenty of 50 ms would;
-    // damping and sleeping see the whole step, so per-frame damping stays per call.
-    const int pieces = static_cast<int>(std::ceil(dt / kLongestContactStep));
     warnings_ = {};
     for (int piece = 0; piece < pieces; ++piece) {
       if (piece > 0) {

@@ -1,6 +1,6 @@
 // CollisionWorld state as values: an exported world imported elsewhere carries on bit for bit
-// (ids, ages and impulses matched the same way), a saved contact state undoes an update, and bad
-// states are refused by field name without changing the world.
+// (ids, ages and impulses matched the same way), a saved contact state or a mark undoes an update,
+// and bad states are refused by field name without changing the world.
 
 #include <gtest/gtest.h>
 
@@ -143,6 +143,45 @@ TEST(CollisionState, SavedContactStateUndoesAnUpdateAndAMarginChange) {
   advance(world, ids, 8, 16);
   advance(untouched, ids, 8, 16);
   EXPECT_EQ(words(world), words(untouched));
+}
+
+TEST(CollisionState, AMarkUndoesOneUpdateAndAMarginChangeByASwap) {
+  CollisionWorld world;
+  const std::vector<ColliderId> ids = populate(world);
+  advance(world, ids, 0, 8);
+  CollisionWorld untouched;
+  populate(untouched);
+  advance(untouched, ids, 0, 8);
+  const std::vector<std::uint64_t> before = words(world);
+
+  world.markUndoPoint();
+  world.setSettings(CollisionSettings{1.5, 0.02, 0.2});
+  move(world, ids, 8);
+  world.update();
+  writeImpulses(world, 100);
+  ASSERT_NE(words(world), before);
+  EXPECT_TRUE(world.undoToMark());
+  EXPECT_EQ(words(world), before);
+  // The colliders' poses are the caller's to put back; later updates then go on as if the
+  // undone one had never run.
+  advance(world, ids, 8, 16);
+  advance(untouched, ids, 8, 16);
+  EXPECT_EQ(words(world), words(untouched));
+
+  // Two updates are one too many: nothing changes.
+  world.markUndoPoint();
+  advance(world, ids, 16, 18);
+  const std::vector<std::uint64_t> twice = words(world);
+  EXPECT_FALSE(world.undoToMark());
+  EXPECT_EQ(words(world), twice);
+  // Nor can it undo a restored state, which keeps nothing of what it replaced.
+  ContactState saved;
+  world.saveContactState(saved);
+  world.markUndoPoint();
+  world.update();
+  world.restoreContactState(saved);
+  EXPECT_FALSE(world.undoToMark());
+  EXPECT_EQ(words(world), twice);
 }
 
 template <typename Action>

@@ -173,6 +173,15 @@ public:
   /// inconsistent (unsorted pairs, a collider id never issued, non-finite values).
   void restoreContactState(const ContactState& state);
 
+  /// Starts what undoToMark() can take back: the contact state as it is now, and the settings.
+  void markUndoPoint();
+  /// Puts back the contact state of markUndoPoint() (manifolds with their impulses, candidates,
+  /// events, settings) by swapping back the rooms the one update() since then replaced, without a
+  /// copy or a check; true. False, changing nothing, once more than one update() has run since:
+  /// only one is kept. An update() that threw counts for none, since it replaces nothing until
+  /// it is done.
+  bool undoToMark();
+
   /// The whole world as values: colliders with their poses, the next id, the contact state.
   CollisionState exportState() const;
   /// Replaces the whole world with `state`, as exported; later updates continue bit for bit as
