@@ -335,11 +335,7 @@ bool CollisionWorld::undoToMark() {
     end_.swap(impl.spareEnd);
   }
   impl.updatesSinceMark = 0;
-  if (settings_.speculativeMargin != impl.markedSettings.speculativeMargin ||
-      settings_.matchDistance != impl.markedSettings.matchDistance ||
-      settings_.matchAngle != impl.markedSettings.matchAngle) {
-    setSettings(impl.markedSettings);
-  }
+  if (settings_ != impl.markedSettings) setSettings(impl.markedSettings);
   return true;
 }
 

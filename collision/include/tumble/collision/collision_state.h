@@ -28,6 +28,9 @@ struct CollisionSettings {
   double matchDistance = 0.02;
   /// rad. Points are only matched while the manifold normal turned less than this since last step.
   double matchAngle = 0.2;
+
+  /// Every field equal.
+  friend bool operator==(const CollisionSettings&, const CollisionSettings&) = default;
 };
 
 /// A pair of colliders named in a begin, persist or end event; a < b.
