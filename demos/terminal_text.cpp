@@ -6,7 +6,7 @@ namespace tumble::demos {
 namespace {
 
 void appendEscape(std::string& out, const char* format, unsigned value) {
-  char buffer[16];  // "\u" and up to eight hex digits of an unsigned, with room to spare
+  char buffer[16];  // a backslash, a letter and up to eight hex digits, with room to spare
   std::snprintf(buffer, sizeof buffer, format, value);
   out += buffer;
 }
