@@ -40,6 +40,7 @@ std::optional<FclContact> checkApart(const Shape& a, const Pose& poseA, const Sh
   FclContact contact;
   contact.normal = normal;
   contact.depth = overlap;
+  // Read only where neither feature gives a point (manifold_build.cpp, singlePoint).
   contact.point = 0.5 * (poseA.position + poseB.position);
   return contact;
 }

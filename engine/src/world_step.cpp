@@ -10,6 +10,7 @@
 #include "contact_solver.h"
 #include "step_context.h"
 #include "tumble/error.h"
+#include "tumble/internal/assert.h"
 #include "tumble/internal/validation.h"
 #include "tumble/world.h"
 
@@ -62,7 +63,10 @@ void World::step(double dt) {
   const auto undo = [&] {
     restoreMotion();
     if (collidersMoved) syncColliderPoses();
-    if (!collision_.undoToMark()) collision_.restoreContactState(savedContacts_);
+    if (!collision_.undoToMark()) {
+      TUMBLE_ASSERT(pieces > 1);  // only a step in pieces updates more than once
+      collision_.restoreContactState(savedContacts_);
+    }
     solver_->setPasses(solverPasses_);
     warnings_ = savedWarnings;
     solvedPoints_ = savedPoints;
