@@ -30,9 +30,9 @@ namespace {
 constexpr std::size_t kPairsPerTask = 16;
 
 // One candidate pair's manifold from the narrowphase into `out`, unless a cheap bound shows the
-// pair apart first; `apartBy` gets the gap FCL measured when it found the pair apart beyond the
-// margin, else NaN. Reads only the pair and writes only its outputs, so pairs may run in any
-// order.
+// pair apart first; `apartBy` gets a lower bound on the gap when the narrowphase found the pair
+// certainly apart beyond the margin, else NaN. Reads only the pair and writes only its outputs, so
+// pairs may run in any order.
 PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out,
                       double& apartBy) {
   apartBy = std::numeric_limits<double>::quiet_NaN();

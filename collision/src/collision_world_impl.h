@@ -105,8 +105,8 @@ struct CollisionWorld::Impl {
   /// Per candidate pair of the update in progress: its slot in refreshedRoom or builtRoom, or in
   /// apartPairs for a pair kept apart.
   std::vector<std::uint32_t> pairSlots;
-  /// Per cache miss of the update in progress: the gap FCL measured if it found the pair apart
-  /// beyond the margin, else NaN.
+  /// Per cache miss of the update in progress: a lower bound on the gap if the narrowphase found
+  /// the pair certainly apart beyond the margin, else NaN.
   std::vector<double> missGaps;
   /// The candidate pairs of the last update that lay apart with a measured gap, sorted by (a, b);
   /// and the room the update in progress fills in their place. Not part of the contact state:

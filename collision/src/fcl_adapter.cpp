@@ -103,7 +103,7 @@ std::optional<FclContact> gapContact(const FclShape& a, const fcl::Transform3d& 
   if (!std::isfinite(result.min_distance) || result.min_distance > margin) {
     if (apart && std::isfinite(result.min_distance)) {
       const Vec3 delta = result.nearest_points[1] - result.nearest_points[0];
-      apart->gap = result.min_distance;
+      apart->found = true;
       apart->direction =
           delta.allFinite() && delta.norm() > 0.0 ? delta.normalized() : Vec3::Zero();
     }

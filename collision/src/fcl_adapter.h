@@ -40,9 +40,10 @@ struct FclContact {
   Vec3 point = Vec3::Zero();    ///< m, world, midway between the surfaces
 };
 
-/// What FCL's distance said of a pair it found apart beyond the margin.
+/// What FCL's distance said of a pair: whether it found it apart beyond the margin, and which
+/// way. Its distance itself, an upper bound that GJK can leave millimetres high, is not kept.
 struct FclApart {
-  double gap = 0.0;               ///< m, GJK's distance: an upper bound, at times millimetres high
+  bool found = false;             ///< FCL measured the pair apart beyond the margin
   Vec3 direction = Vec3::Zero();  ///< unit, from A's nearest point to B's; zero if they give none
 };
 

@@ -1,8 +1,5 @@
 #include "tumble/collision/narrow_phase.h"
 
-#include <cmath>
-#include <limits>
-
 #include "fcl_adapter.h"
 #include "manifold_build.h"
 #include "narrow_phase_detail.h"
@@ -51,9 +48,8 @@ std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const
                                        const Shape& b, const FclShape& fb, const Pose& poseB,
                                        double margin, double* apartBy) {
   FclApart apart;
-  apart.gap = std::numeric_limits<double>::quiet_NaN();
   std::optional<FclContact> contact = fclContact(fa, poseA, fb, poseB, margin, &apart);
-  if (!contact && std::isfinite(apart.gap)) {
+  if (!contact && apart.found) {
     contact = checkApart(a, poseA, b, poseB, apart, margin, apartBy);
   }
   if (!contact) {

@@ -39,17 +39,18 @@ void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double mar
 bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
                       double margin, Manifold& out);
 
-/// m: what a gap FCL measured may be off by and still be trusted to keep a pair apart. FCL's GJK
-/// stops within 1e-6 m of the distance; a hundred times that leaves no doubt, and in a pile
-/// whose apart pairs lie centimetres apart it costs nothing.
+/// m: the clearance a recorded gap must keep beyond the margin to keep a pair apart. The gap is a
+/// lower bound from the support functions, good to round-off; 0.1 mm more leaves no doubt that
+/// the narrowphase would answer the same, and in a pile whose apart pairs lie centimetres apart it
+/// costs nothing.
 inline constexpr double kApartSlack = 1e-4;
 
-/// A candidate pair the narrowphase found apart beyond its margin, and the gap it measured.
+/// A candidate pair the narrowphase found apart beyond its margin, and a lower bound on its gap.
 struct ApartPair {
   ColliderId a = 0;   ///< the lower id
   ColliderId b = 0;   ///< the higher id
   Pose relativePose;  ///< B's shape frame in A's shape frame when the gap was measured
-  double gap = 0.0;   ///< m
+  double gap = 0.0;   ///< m, a lower bound, beyond the margin of then
 };
 
 /// The pair (a, b), whose shapes are at these poses, found `gap` apart.
