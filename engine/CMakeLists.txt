@@ -35,13 +35,22 @@ target_link_libraries(tumble_engine
 target_include_directories(tumble_engine SYSTEM PRIVATE ${tumble_xsimd_includes})
 
 # The contact solver's lane kernel is compiled once for the baseline instruction set and, on
-# x86-64, once more for AVX2, which laneKernel() picks where the processor has it. Both round as
-# the scalar pass does because tumble_options turns contraction off: no fused multiply-add.
+# x86-64, once more for AVX2 and once more for AVX2 on AVX-512VL's registers, of which
+# laneKernels() picks the best the processor has. All round as the scalar pass does because
+# tumble_options turns contraction off: no fused multiply-add.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 TUMBLE_HAVE_MAVX2)
+check_cxx_compiler_flag("-mavx512f -mavx512vl" TUMBLE_HAVE_MAVX512VL)
 if(TUMBLE_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(tumble_engine PRIVATE src/contact_lanes_avx2.cpp)
   set_source_files_properties(src/contact_lanes_avx2.cpp
     PROPERTIES COMPILE_OPTIONS -mavx2 SKIP_PRECOMPILE_HEADERS ON)
   set_property(SOURCE src/contact_lanes.cpp APPEND PROPERTY COMPILE_DEFINITIONS TUMBLE_LANES_AVX2=1)
+  if(TUMBLE_HAVE_MAVX512VL)
+    target_sources(tumble_engine PRIVATE src/contact_lanes_avx512vl.cpp)
+    set_source_files_properties(src/contact_lanes_avx512vl.cpp
+      PROPERTIES COMPILE_OPTIONS "-mavx2;-mavx512f;-mavx512vl" SKIP_PRECOMPILE_HEADERS ON)
+    set_property(SOURCE src/contact_lanes.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+      TUMBLE_LANES_AVX512VL=1)
+  endif()
 endif()

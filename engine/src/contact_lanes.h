@@ -81,8 +81,11 @@ struct LaneKernels {
 /// Adds to laneBatchesBuilt() (tumble/internal/solver_lanes.h).
 void countLaneBatches(std::size_t batches);
 
-/// The widest kernels this processor runs.
+/// The best kernels this processor runs.
 LaneKernels laneKernels();
+/// The AVX2 kernels on AVX2's sixteen registers where the processor has AVX2, for tests that
+/// compare the builds; the baseline elsewhere.
+LaneKernels sixteenRegisterLaneKernels();
 /// The kernels on the narrowest registers (two lanes on x86-64), which every build has, for
 /// tests that compare the widths.
 LaneKernels baselineLaneKernels();

@@ -189,7 +189,12 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
     if (mayPush(c, h * settings.substeps)) pushable_.push_back(k);
     anyRestitution_ = anyRestitution_ || c.restitution != 0.0;
   }
-  kernels_ = laneWidth() == LaneWidth::Baseline ? baselineLaneKernels() : laneKernels();
+  switch (laneWidth()) {
+    case LaneWidth::Baseline: kernels_ = baselineLaneKernels(); break;
+    case LaneWidth::Sixteen: kernels_ = sixteenRegisterLaneKernels(); break;
+    case LaneWidth::Widest:
+    case LaneWidth::Scalar: kernels_ = laneKernels(); break;
+  }
   buildLanes();
 }
 
@@ -257,9 +262,12 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   c.rollingResistance = mixRollingResistance(a->rollingResistance(), b->rollingResistance());
   c.spinningFriction = mixRollingResistance(a->spinningFriction(), b->spinningFriction());
   c.normalGravity = relativeGravity(*a, *b, settings_.gravity).dot(c.normal);
-  c.spinMass = angularEffectiveMass(*a, *b, c.normal);
-  c.rollingMass[0] = angularEffectiveMass(*a, *b, c.tangent[0]);
-  c.rollingMass[1] = angularEffectiveMass(*a, *b, c.tangent[1]);
+  // Read only by the rows they bound (solveRollingAndSpin).
+  c.spinMass = c.spinningFriction > 0.0 ? angularEffectiveMass(*a, *b, c.normal) : 0.0;
+  c.rollingMass[0] =
+      c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[0]) : 0.0;
+  c.rollingMass[1] =
+      c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[1]) : 0.0;
   c.spinImpulse = 0.0;
   c.lanePoints = nullptr;
   c.lane = 0;
@@ -298,6 +306,17 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
             ? 0.0
             : impactSpeed(c.normalGravity,
                           relativeVelocity(*a, *b, p.leverA, p.leverB).dot(c.normal), -cp.depth);
+  }
+  if (c.pointCount == 1) {
+    // The mean of one point is the point (a division by one is exact), and so is its row.
+    const Point& only = c.points[0];
+    c.centreLeverA = only.leverA;
+    c.centreLeverB = only.leverB;
+    c.centreSeparation = only.separation;
+    c.centreRow = only.rows[0];
+    c.centreMass = only.normalMass;
+    c.centreSoftness = only.softness;
+    return;
   }
   c.centreLeverA.setZero();
   c.centreLeverB.setZero();

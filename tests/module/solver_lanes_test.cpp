@@ -44,11 +44,14 @@ LaneRun runWith(const Scene& scene, LaneWidth width, int steps) {
 void expectSameBits(const Scene& scene, int steps, bool lanesExpected) {
   const LaneRun scalar = runWith(scene, LaneWidth::Scalar, steps);
   const LaneRun baseline = runWith(scene, LaneWidth::Baseline, steps);
+  const LaneRun sixteen = runWith(scene, LaneWidth::Sixteen, steps);
   const LaneRun widest = runWith(scene, LaneWidth::Widest, steps);
   EXPECT_EQ(scalar.batches, 0u);
   EXPECT_EQ(baseline.hash, scalar.hash);
+  EXPECT_EQ(sixteen.hash, scalar.hash);
   EXPECT_EQ(widest.hash, scalar.hash);
   EXPECT_EQ(baseline.batches, widest.batches);
+  EXPECT_EQ(sixteen.batches, widest.batches);
   // A scene the lanes never saw would pass without showing anything.
   if (lanesExpected) {
     EXPECT_GT(widest.batches, 0u);
