@@ -45,17 +45,13 @@ struct LaneBatch {
   LaneScalar dynamicA, dynamicB;
   LaneScalar centreSeparation, centreMass;
   LaneScalar centreBiasRate, centreMassScale, centreImpulseScale;  // the centre row's Softness
-  // Each lane's bodies, for the whole step: velocities (read, and written where dynamic), and
-  // their shift and turn since prepare (ImpulseSolver::measureMotion). A lane out of use reads
-  // zeros.
-  double* linearA[kLanes];
-  double* angularA[kLanes];
-  double* linearB[kLanes];
-  double* angularB[kLanes];
-  const double* shiftA[kLanes];
-  const double* turnA[kLanes];
-  const double* shiftB[kLanes];
-  const double* turnB[kLanes];
+  // Each lane's bodies, for the whole step, six doubles at each pointer: the linear then the
+  // angular velocity (read, and written where dynamic), and the shift then the turn since
+  // prepare (ImpulseSolver::measureMotion). A lane out of use reads zeros.
+  double* velocityA[kLanes];
+  double* velocityB[kLanes];
+  const double* motionA[kLanes];
+  const double* motionB[kLanes];
   std::uint32_t constraint[kLanes];  // into ImpulseSolver::constraints_
   std::uint32_t lanes = 0;           // lanes in use, from the first
   std::uint32_t pointCount = 0;      // of every constraint of the batch

@@ -27,33 +27,104 @@ template <class B>
 B load(const LaneScalar& s, std::size_t first) {
   return B::load_aligned(s.lane + first);
 }
-// One 3-vector from each lane's pointer, built in registers: storing lanes one by one and then
-// loading them as one register would stall the load until every store had gone through.
+// Two 3-vectors from each lane's six doubles.
+template <class B>
+struct Six {
+  V3<B> first, second;
+};
+
+// Doubles `at` and `at + 1` of every lane's six, as two registers: the first of the pair in
+// every lane, and the second. Each lane's pair is one 128-bit load into one half of a register
+// (lanes 0 and 2 share one register, 1 and 3 the other), and interleaving the two registers
+// within their halves sorts firsts from seconds. That is half the loads of building registers
+// value by value, and where scatterSix wrote the velocities, each load reads exactly what one of
+// its stores wrote, which the processor forwards without waiting for the store.
+template <class B>
+std::pair<B, B> gatherPair(const double* const* from, std::size_t first, std::size_t at) {
+  B even, odd;
+#if XSIMD_WITH_AVX
+  if constexpr (B::size == 4) {
+    even = _mm256_loadu2_m128d(from[first + 2] + at, from[first] + at);
+    odd = _mm256_loadu2_m128d(from[first + 3] + at, from[first + 1] + at);
+  } else
+#endif
+  {
+    even = B::load_unaligned(from[first] + at);
+    odd = B::load_unaligned(from[first + 1] + at);
+  }
+  return {xsimd::zip_lo(even, odd), xsimd::zip_hi(even, odd)};
+}
+
+// Whether gatherPair reads this width: two lanes, or four on AVX, where a register has two
+// 128-bit halves.
+template <class B>
+constexpr bool pairwise() {
+  return B::size == 2 || (XSIMD_WITH_AVX && B::size == 4);
+}
+
 template <class B, std::size_t... Lane>
-V3<B> gather(const double* const* from, std::size_t first, std::index_sequence<Lane...>) {
+V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
+                   std::index_sequence<Lane...>) {
   using A = typename B::arch_type;
   const auto set = [](auto... values) { return xsimd::kernel::set<A>(B{}, A{}, values...); };
-  return {set(from[first + Lane][0]...), set(from[first + Lane][1]...),
-          set(from[first + Lane][2]...)};
+  return {set(from[first + Lane][at]...), set(from[first + Lane][at + 1]...),
+          set(from[first + Lane][at + 2]...)};
 }
+
+// Each lane's six doubles, in registers. Registers wider than four lanes are built value by
+// value: storing lanes one by one and then loading them as one register would stall the load
+// until every store had gone through.
 template <class B>
-V3<B> gather(const double* const* from, std::size_t first) {
-  return gather<B>(from, first, std::make_index_sequence<B::size>());
+Six<B> gatherSix(const double* const* from, std::size_t first) {
+  if constexpr (pairwise<B>()) {
+    const auto [x, y] = gatherPair<B>(from, first, 0);
+    const auto [z, xx] = gatherPair<B>(from, first, 2);
+    const auto [yy, zz] = gatherPair<B>(from, first, 4);
+    return {{x, y, z}, {xx, yy, zz}};
+  } else {
+    return {gatherVector<B>(from, first, 0, std::make_index_sequence<B::size>()),
+            gatherVector<B>(from, first, 3, std::make_index_sequence<B::size>())};
+  }
 }
-// Back to the bodies of the lanes in use whose `dynamic` is set: the others are not written.
+
+// Back to the lanes in use whose `dynamic` is set: the others are not written.
 template <class B>
-void scatter(const V3<B>& v, double* const* to, const LaneScalar& dynamic, std::size_t first,
-             std::size_t lanes) {
-  alignas(64) double x[B::size], y[B::size], z[B::size];
-  v.x.store_aligned(x);
-  v.y.store_aligned(y);
-  v.z.store_aligned(z);
-  for (std::size_t lane = 0; lane < B::size && first + lane < lanes; ++lane) {
-    if (dynamic.lane[first + lane] == 0.0) continue;
-    double* body = to[first + lane];
-    body[0] = x[lane];
-    body[1] = y[lane];
-    body[2] = z[lane];
+void scatterSix(const Six<B>& six, double* const* to, const LaneScalar& dynamic,
+                std::size_t first, std::size_t lanes) {
+  const auto written = [&](std::size_t lane) {
+    return first + lane < lanes && dynamic.lane[first + lane] != 0.0;
+  };
+  if constexpr (pairwise<B>()) {
+    // gatherPair backwards: interleaving each pair's first and second doubles gives the pair of
+    // lanes 0 and 2 in one register's halves and of lanes 1 and 3 in the other's.
+    const B pairs[3][2] = {
+        {xsimd::zip_lo(six.first.x, six.first.y), xsimd::zip_hi(six.first.x, six.first.y)},
+        {xsimd::zip_lo(six.first.z, six.second.x), xsimd::zip_hi(six.first.z, six.second.x)},
+        {xsimd::zip_lo(six.second.y, six.second.z), xsimd::zip_hi(six.second.y, six.second.z)}};
+    for (std::size_t lane = 0; lane < B::size; ++lane) {
+      if (!written(lane)) continue;
+      double* body = to[first + lane];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const B& pair = pairs[k][lane & 1];
+#if XSIMD_WITH_AVX
+        if constexpr (B::size == 4) {
+          _mm_storeu_pd(body + 2 * k, lane < 2 ? _mm256_castpd256_pd128(pair)
+                                               : _mm256_extractf128_pd(pair, 1));
+          continue;
+        }
+#endif
+        pair.store_unaligned(body + 2 * k);
+      }
+    }
+  } else {
+    alignas(64) double values[6][B::size];
+    const B* parts[6] = {&six.first.x,  &six.first.y,  &six.first.z,
+                         &six.second.x, &six.second.y, &six.second.z};
+    for (std::size_t k = 0; k < 6; ++k) parts[k]->store_aligned(values[k]);
+    for (std::size_t lane = 0; lane < B::size; ++lane) {
+      if (!written(lane)) continue;
+      for (std::size_t k = 0; k < 6; ++k) to[first + lane][k] = values[k][lane];
+    }
   }
 }
 
@@ -111,15 +182,18 @@ struct Lanes {
   /// The bodies of lanes first to first + B::size of `batch`.
   static Lanes gather(const LaneBatch& batch, std::size_t first) {
     const B zero(0.0);
-    return {lanes::gather<B>(batch.linearA, first), lanes::gather<B>(batch.angularA, first),
-            lanes::gather<B>(batch.linearB, first), lanes::gather<B>(batch.angularB, first),
-            load<B>(batch.dynamicA, first) != zero, load<B>(batch.dynamicB, first) != zero};
+    const Six<B> a = gatherSix<B>(batch.velocityA, first);
+    const Six<B> b = gatherSix<B>(batch.velocityB, first);
+    return {a.first,
+            a.second,
+            b.first,
+            b.second,
+            load<B>(batch.dynamicA, first) != zero,
+            load<B>(batch.dynamicB, first) != zero};
   }
   void scatter(const LaneBatch& batch, std::size_t first) const {
-    lanes::scatter(linearA, batch.linearA, batch.dynamicA, first, batch.lanes);
-    lanes::scatter(angularA, batch.angularA, batch.dynamicA, first, batch.lanes);
-    lanes::scatter(linearB, batch.linearB, batch.dynamicB, first, batch.lanes);
-    lanes::scatter(angularB, batch.angularB, batch.dynamicB, first, batch.lanes);
+    scatterSix<B>({linearA, angularA}, batch.velocityA, batch.dynamicA, first, batch.lanes);
+    scatterSix<B>({linearB, angularB}, batch.velocityB, batch.dynamicB, first, batch.lanes);
   }
 };
 
@@ -135,11 +209,13 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
   const Mask all = zero == zero;
   for (std::size_t first = 0; first < batch.lanes; first += width) {
     Lanes<B> v = Lanes<B>::gather(batch, first);
-    const V3<B> turnA = gather<B>(batch.turnA, first), turnB = gather<B>(batch.turnB, first);
+    const Six<B> motionA = gatherSix<B>(batch.motionA, first);
+    const Six<B> motionB = gatherSix<B>(batch.motionB, first);
+    const V3<B>& turnA = motionA.second;
+    const V3<B>& turnB = motionB.second;
     const V3<B> normal = load<B>(batch.normal, first);
     // motionSincePrepare: (b.shift - a.shift).dot(c.normal)
-    const B normalShift =
-        dot(gather<B>(batch.shiftB, first) - gather<B>(batch.shiftA, first), normal);
+    const B normalShift = dot(motionB.first - motionA.first, normal);
     const B inverseMassA = load<B>(batch.inverseMassA, first);
     const B inverseMassB = load<B>(batch.inverseMassB, first);
     const B splitDepth = load<B>(batch.splitDepth, first);

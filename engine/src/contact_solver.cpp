@@ -621,6 +621,13 @@ void ImpulseSolver::solveConstraint(Constraint& c, double inverseH, bool useBias
 
 namespace {
 
+// The lanes read a body's two 3-vectors as six doubles from the first: Body's velocities and
+// BodyMotion's shift and turn are declared one after the other for that.
+double* sixDoubles(Vec3& first, Vec3& second) {
+  TUMBLE_ASSERT(second.data() == first.data() + 3);
+  return first.data();
+}
+
 void setLane(LaneVec& to, std::size_t lane, const Vec3& value) {
   to.x.lane[lane] = value.x();
   to.y.lane[lane] = value.y();
@@ -692,23 +699,18 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
   lanePoints_.resize(lanePoints_.size() + batch.pointCount);
   LanePoint* points = lanePoints_.data() + batch.firstPoint;
   // A lane out of use reads zeros and writes nothing.
-  static const double idle[3] = {0.0, 0.0, 0.0};
+  static const double idle[6] = {};
   for (std::size_t lane = 0; lane < kLanes; ++lane) {
-    batch.linearA[lane] = batch.angularA[lane] = batch.linearB[lane] = batch.angularB[lane] =
-        const_cast<double*>(idle);
-    batch.shiftA[lane] = batch.turnA[lane] = batch.shiftB[lane] = batch.turnB[lane] = idle;
+    batch.velocityA[lane] = batch.velocityB[lane] = const_cast<double*>(idle);
+    batch.motionA[lane] = batch.motionB[lane] = idle;
   }
   for (std::size_t lane = 0; lane < members.size(); ++lane) {
     Constraint& c = constraints_[members[lane]];
     batch.constraint[lane] = members[lane];
-    batch.linearA[lane] = c.a->linearVelocity_.data();
-    batch.angularA[lane] = c.a->angularVelocity_.data();
-    batch.linearB[lane] = c.b->linearVelocity_.data();
-    batch.angularB[lane] = c.b->angularVelocity_.data();
-    batch.shiftA[lane] = motion_[c.slotA].shift.data();
-    batch.turnA[lane] = motion_[c.slotA].turn.data();
-    batch.shiftB[lane] = motion_[c.slotB].shift.data();
-    batch.turnB[lane] = motion_[c.slotB].turn.data();
+    batch.velocityA[lane] = sixDoubles(c.a->linearVelocity_, c.a->angularVelocity_);
+    batch.velocityB[lane] = sixDoubles(c.b->linearVelocity_, c.b->angularVelocity_);
+    batch.motionA[lane] = sixDoubles(motion_[c.slotA].shift, motion_[c.slotA].turn);
+    batch.motionB[lane] = sixDoubles(motion_[c.slotB].shift, motion_[c.slotB].turn);
     setLane(batch.normal, lane, c.normal);
     setLane(batch.tangent0, lane, c.tangent[0]);
     setLane(batch.tangent1, lane, c.tangent[1]);
