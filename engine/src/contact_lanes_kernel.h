@@ -11,6 +11,13 @@
 
 #include "contact_lanes.h"
 
+// The kernels are one function each: a call per gather or scatter costs as much as the work.
+#if defined(__GNUC__)
+#define TUMBLE_LANES_INLINE inline __attribute__((always_inline))
+#else
+#define TUMBLE_LANES_INLINE inline
+#endif
+
 namespace tumble::detail::lanes {
 
 template <class B>
@@ -19,12 +26,12 @@ struct V3 {
 };
 
 template <class B>
-V3<B> load(const LaneVec& v, std::size_t first) {
+TUMBLE_LANES_INLINE V3<B> load(const LaneVec& v, std::size_t first) {
   return {B::load_aligned(v.x.lane + first), B::load_aligned(v.y.lane + first),
           B::load_aligned(v.z.lane + first)};
 }
 template <class B>
-B load(const LaneScalar& s, std::size_t first) {
+TUMBLE_LANES_INLINE B load(const LaneScalar& s, std::size_t first) {
   return B::load_aligned(s.lane + first);
 }
 // Two 3-vectors from each lane's six doubles.
@@ -40,7 +47,7 @@ struct Six {
 // value by value, and where scatterSix wrote the velocities, each load reads exactly what one of
 // its stores wrote, which the processor forwards without waiting for the store.
 template <class B>
-std::pair<B, B> gatherPair(const double* const* from, std::size_t first, std::size_t at) {
+TUMBLE_LANES_INLINE std::pair<B, B> gatherPair(const double* const* from, std::size_t first, std::size_t at) {
   B even, odd;
 #if XSIMD_WITH_AVX
   if constexpr (B::size == 4) {
@@ -63,7 +70,7 @@ constexpr bool pairwise() {
 }
 
 template <class B, std::size_t... Lane>
-V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
+TUMBLE_LANES_INLINE V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
                    std::index_sequence<Lane...>) {
   using A = typename B::arch_type;
   const auto set = [](auto... values) { return xsimd::kernel::set<A>(B{}, A{}, values...); };
@@ -75,7 +82,7 @@ V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
 // value: storing lanes one by one and then loading them as one register would stall the load
 // until every store had gone through.
 template <class B>
-Six<B> gatherSix(const double* const* from, std::size_t first) {
+TUMBLE_LANES_INLINE Six<B> gatherSix(const double* const* from, std::size_t first) {
   if constexpr (pairwise<B>()) {
     const auto [x, y] = gatherPair<B>(from, first, 0);
     const auto [z, xx] = gatherPair<B>(from, first, 2);
@@ -89,7 +96,7 @@ Six<B> gatherSix(const double* const* from, std::size_t first) {
 
 // Back to the lanes in use whose `dynamic` is set: the others are not written.
 template <class B>
-void scatterSix(const Six<B>& six, double* const* to, const LaneScalar& dynamic,
+TUMBLE_LANES_INLINE void scatterSix(const Six<B>& six, double* const* to, const LaneScalar& dynamic,
                 std::size_t first, std::size_t lanes) {
   const auto written = [&](std::size_t lane) {
     return first + lane < lanes && dynamic.lane[first + lane] != 0.0;
@@ -130,30 +137,30 @@ void scatterSix(const Six<B>& six, double* const* to, const LaneScalar& dynamic,
 
 // Eigen's dot of two 3-vectors: (x x' + y y') + z z'.
 template <class B>
-B dot(const V3<B>& a, const V3<B>& b) {
+TUMBLE_LANES_INLINE B dot(const V3<B>& a, const V3<B>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class B>
-V3<B> operator-(const V3<B>& a, const V3<B>& b) {
+TUMBLE_LANES_INLINE V3<B> operator-(const V3<B>& a, const V3<B>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class B>
-V3<B> operator*(const B& s, const V3<B>& v) {
+TUMBLE_LANES_INLINE V3<B> operator*(const B& s, const V3<B>& v) {
   return {s * v.x, s * v.y, s * v.z};
 }
 template <class B>
-V3<B> operator+(const V3<B>& a, const V3<B>& b) {
+TUMBLE_LANES_INLINE V3<B> operator+(const V3<B>& a, const V3<B>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 // Where `mask` is set, `to` becomes `value`; elsewhere it keeps its bits (a signed zero too).
 template <class B>
-void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to, const V3<B>& value) {
+TUMBLE_LANES_INLINE void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to, const V3<B>& value) {
   to = {xsimd::select(mask, value.x, to.x), xsimd::select(mask, value.y, to.y),
         xsimd::select(mask, value.z, to.z)};
 }
 // std::max(a, b), which returns a unless b is greater (on a tie, and when either is a NaN).
 template <class B>
-B maxOf(const B& a, const B& b) {
+TUMBLE_LANES_INLINE B maxOf(const B& a, const B& b) {
   return xsimd::select(a < b, b, a);
 }
 
@@ -167,7 +174,7 @@ struct Lanes {
 
   // a.linearVelocity_ -= (a.inverseMass() * impulse) * direction, and so on, in the lanes of
   // `where`.
-  void applyRow(const Mask& where, const V3<B>& direction, const V3<B>& angularRowA,
+  TUMBLE_LANES_INLINE void applyRow(const Mask& where, const V3<B>& direction, const V3<B>& angularRowA,
                 const V3<B>& angularRowB, const B& inverseMassA, const B& inverseMassB,
                 const B& impulse) {
     assignWhere(where && movesA, linearA, linearA - (inverseMassA * impulse) * direction);
@@ -175,12 +182,12 @@ struct Lanes {
     assignWhere(where && movesB, linearB, linearB + (inverseMassB * impulse) * direction);
     assignWhere(where && movesB, angularB, angularB + impulse * angularRowB);
   }
-  B rowVelocity(const V3<B>& direction, const V3<B>& crossA, const V3<B>& crossB) const {
+  TUMBLE_LANES_INLINE B rowVelocity(const V3<B>& direction, const V3<B>& crossA, const V3<B>& crossB) const {
     return dot(direction, linearB - linearA) + dot(crossB, angularB) - dot(crossA, angularA);
   }
 
   /// The bodies of lanes first to first + B::size of `batch`.
-  static Lanes gather(const LaneBatch& batch, std::size_t first) {
+  TUMBLE_LANES_INLINE static Lanes gather(const LaneBatch& batch, std::size_t first) {
     const B zero(0.0);
     const Six<B> a = gatherSix<B>(batch.velocityA, first);
     const Six<B> b = gatherSix<B>(batch.velocityB, first);
@@ -191,7 +198,7 @@ struct Lanes {
             load<B>(batch.dynamicA, first) != zero,
             load<B>(batch.dynamicB, first) != zero};
   }
-  void scatter(const LaneBatch& batch, std::size_t first) const {
+  TUMBLE_LANES_INLINE void scatter(const LaneBatch& batch, std::size_t first) const {
     scatterSix<B>({linearA, angularA}, batch.velocityA, batch.dynamicA, first, batch.lanes);
     scatterSix<B>({linearB, angularB}, batch.velocityB, batch.dynamicB, first, batch.lanes);
   }
