@@ -40,6 +40,11 @@ public:
     const Collider* colliderB;
   };
 
+  /// The grid cells a box reaches into, per axis (broadphase_grid.cpp).
+  struct CellRange {
+    std::int64_t lo[3], hi[3];
+  };
+
   /// `collider` is handed back with the pairs; it must outlive the proxy.
   void add(ColliderId id, const Collider* collider, const ProxyFilter& filter, const Aabb& box);
   void remove(ColliderId id);
@@ -95,13 +100,23 @@ private:
   std::vector<FatPair> newPairs_;     // scratch for updateFatPairs
   std::vector<std::uint32_t> dirty_;  // slots with `dirty` set
   // gridPairs' workspace, kept so that its room is reused.
-  struct GridEntry {
-    std::int64_t x, y, z;  // a cell
-    std::uint32_t slot;    // a proxy whose box reaches into it
+  struct GridCell {
+    std::int64_t x, y, z;
+    std::uint32_t first;  // its proxies, in gridEntries_
+    std::uint32_t count;
+    std::uint32_t done;  // of them, those whose pairs have been found
+    bool used;
   };
+  struct GridEntry {
+    Aabb box;  // a copy, so that a cell's boxes lie side by side
+    std::uint32_t slot;
+  };
+  std::vector<CellRange> gridRanges_;  // by slot
+  std::vector<GridCell> gridCells_;    // an open-addressing table, a power of two long
   std::vector<GridEntry> gridEntries_;
   std::vector<std::uint32_t> largeProxies_, gridCandidates_;
   std::vector<double> gridExtents_;
+  GridCell& gridCell(std::int64_t x, std::int64_t y, std::int64_t z);
   bool fatPairsValid_ = false;
 };
 
