@@ -1,6 +1,6 @@
 // Narrowphase: every pair of {sphere, box, cone, ground box}, both orders, against geometry
-// worked out by hand. Tolerances: pairs FCL solves in closed form (sphere-sphere, sphere-box,
-// box-box) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone go through libccd's
+// worked out by hand. Tolerances: pairs solved in closed form (sphere-sphere by Tumble itself,
+// sphere-box and box-box by FCL) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone go through libccd's
 // MPR, which converges to about 1e-6 on support distances but leaves normals off by up to ~5e-4
 // on the slant for a sphere (measured: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3 for a box
 // vertex pressed into it (measured here), so those are checked to 1e-4 in depth and 3e-3 in
@@ -109,6 +109,40 @@ TEST(CollisionSphereSphere, SpeculativeGapInsideAndOutsideMargin) {
             normalDepth(Vec3::UnitY(), -0.005, 1e-9, 1e-9), 0.01);
   EXPECT_FALSE(collide(kSphere, at(Vec3::Zero()), kSphere, at(Vec3(0, 1.02, 0)), 0.01));
   EXPECT_FALSE(collide(kSphere, at(Vec3::Zero()), kSphere, at(Vec3(0, 1.005, 0)), 0.0));
+}
+
+// Two balls have a contact in closed form, so at any poses and radii it holds to round-off: the
+// normal along the line of centres, the depth the radii's sum less the distance, and each anchor
+// on its own ball's surface, where the other anchor lies along the normal by the depth.
+TEST(CollisionSphereSphere, AnyPairIsExactToRoundOff) {
+  std::uint64_t state = 12345;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const double ra = uniform(0.01, 2.0), rb = uniform(0.01, 2.0);
+    const Vec3 direction =
+        Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
+    const double distance = (ra + rb) * uniform(0.2, 1.05);
+    const Pose pa = at(Vec3(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)),
+                       rotation(uniform(0, 6.3), Vec3(uniform(-1, 1), 1.0, uniform(-1, 1))));
+    const Pose pb = at(pa.position + distance * direction,
+                       rotation(uniform(0, 6.3), Vec3(1.0, uniform(-1, 1), uniform(-1, 1))));
+    const double margin = 0.1 * (ra + rb);
+    const std::optional<Manifold> m = collide(Sphere{ra}, pa, Sphere{rb}, pb, margin);
+    ASSERT_TRUE(m) << "trial " << trial;
+    ASSERT_EQ(m->pointCount, 1u);
+    const ContactPoint& p = m->points[0];
+    const double scale = ra + rb + pa.position.norm();
+    EXPECT_LT((m->normal - direction).norm(), 1e-14 * scale / distance);
+    EXPECT_NEAR(p.depth, ra + rb - distance, 1e-14 * scale);
+    EXPECT_NEAR(p.localA.norm(), ra, 1e-15 * ra * 4);
+    EXPECT_NEAR(p.localB.norm(), rb, 1e-15 * rb * 4);
+    const Vec3 onA = pa.transformPoint(p.localA), onB = pb.transformPoint(p.localB);
+    EXPECT_LT((onA - onB - p.depth * m->normal).norm(), 1e-14 * scale);
+    EXPECT_LT((p.position - 0.5 * (onA + onB)).norm(), 1e-14 * scale);
+  }
 }
 
 TEST(CollisionSphereSphere, CoincidentCentresGiveAUnitNormal) {
