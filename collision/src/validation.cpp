@@ -20,6 +20,20 @@ void requireFinite(const Vec3& value, std::string_view field) {
   }
 }
 
+namespace {
+
+bool acceptablePosition(const Vec3& value) {
+  return value.allFinite() && value.cwiseAbs().maxCoeff() <= kMaxCoordinate;
+}
+
+// 1e-6 accepts what an integrator's renormalised quaternions drift to, and nothing that is a
+// different rotation.
+bool acceptableUnitQuaternion(const Quat& q) {
+  return q.coeffs().allFinite() && std::abs(q.norm() - 1.0) <= 1e-6;
+}
+
+}  // namespace
+
 void requirePosition(const Vec3& value, std::string_view field) {
   requireFinite(value, field);
   if (value.cwiseAbs().maxCoeff() > kMaxCoordinate) {
@@ -49,10 +63,8 @@ void requireInRange(double value, double low, double high, std::string_view fiel
 }
 
 void requireUnitQuaternion(const Quat& q, std::string_view field) {
-  const double norm = q.norm();
-  // 1e-6 accepts what an integrator's renormalised quaternions drift to, and nothing that is a
-  // different rotation.
-  if (!q.coeffs().allFinite() || std::abs(norm - 1.0) > 1e-6) {
+  if (!acceptableUnitQuaternion(q)) {
+    const double norm = q.norm();
     std::ostringstream value;
     value.precision(17);
     value << "[" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "] (norm " << norm
@@ -62,9 +74,12 @@ void requireUnitQuaternion(const Quat& q, std::string_view field) {
 }
 
 Pose checkedPose(const Pose& pose, std::string_view field) {
-  const std::string prefix(field);
-  requirePosition(pose.position, prefix + ".position");
-  requireUnitQuaternion(pose.orientation, prefix + ".orientation");
+  // The fields' names only for the message: a body's pose is checked every step.
+  if (!acceptablePosition(pose.position) || !acceptableUnitQuaternion(pose.orientation)) {
+    const std::string prefix(field);
+    requirePosition(pose.position, prefix + ".position");
+    requireUnitQuaternion(pose.orientation, prefix + ".orientation");
+  }
   return {pose.position, pose.orientation.normalized()};
 }
 
