@@ -48,6 +48,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/sleep_test.cpp
   dynamics/closed_box_test.cpp
   dynamics/step_limits_test.cpp
+  dynamics/step_profile_test.cpp
   dynamics/friction_cone_test.cpp
   dynamics/elastic_chain_test.cpp
   dynamics/push_out_test.cpp

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <new>
 #include <sstream>
 #include <string>
@@ -23,19 +24,32 @@ double millisecondsBetween(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-// Charges the time since its last charge to one stage, so each stage is timed by one line.
+// The processor's time-stamp counter where it has one: a read costs a few nanoseconds where the
+// system clock's costs tens, and a step reads it some fifty times, which in a small scene was a
+// sixth of the step. Its rate need not be known: World::step scales a step's stage readings to
+// the clock's reading of the whole step.
+std::uint64_t ticks() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_ia32_rdtsc();
+#else
+  return static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
+#endif
+}
+
+// Charges the ticks since its last charge to one stage, so each stage is timed by one line.
 class StageClock {
 public:
-  explicit StageClock(StepProfile& profile) : profile_(profile), mark_(Clock::now()) {}
+  explicit StageClock(StepProfile& profile) : profile_(profile), mark_(ticks()) {}
   void charge(double StepProfile::*stage) {
-    const Clock::time_point now = Clock::now();
-    profile_.*stage += millisecondsBetween(mark_, now);
+    const std::uint64_t now = ticks();
+    // A thread moved to a core whose counter lags would read a negative span.
+    if (now > mark_) profile_.*stage += static_cast<double>(now - mark_);
     mark_ = now;
   }
 
 private:
   StepProfile& profile_;
-  Clock::time_point mark_;
+  std::uint64_t mark_;
 };
 
 }  // namespace
@@ -47,6 +61,7 @@ void World::step(double dt) {
     detail::throwField("dt", dt, reason.str());
   }
   const Clock::time_point start = Clock::now();
+  const std::uint64_t startTicks = ticks();
   // Each piece collides again, so a step of 1 s keeps its contacts as twenty of 50 ms would;
   // damping and sleeping see the whole step, so per-frame damping stays per call.
   const int pieces = static_cast<int>(std::ceil(dt / kLongestContactStep));
@@ -111,7 +126,12 @@ void World::step(double dt) {
   time_ += dt;
   ++steps_;
   tail.charge(&StepProfile::finalizeBodies);
+  const std::uint64_t endTicks = ticks();
   profile.total = millisecondsBetween(start, Clock::now());
+  // The stages were read in ticks: each gets its share of the clock's whole step.
+  const double msPerTick =
+      endTicks > startTicks ? profile.total / static_cast<double>(endTicks - startTicks) : 0.0;
+  for (const StepProfile::Stage& stage : StepProfile::kStages) profile.*stage.ms *= msPerTick;
   profile_ = profile;
 }
 
