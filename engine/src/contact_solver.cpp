@@ -26,7 +26,11 @@ constexpr double kShallowPushShare = 0.125;
 
 // Mixing rules: friction as the geometric mean (a frictionless surface makes any pair slide),
 // restitution as the maximum (a rubber ball bounces on concrete).
-double mixFriction(double a, double b) { return std::sqrt(a * b); }
+// Most pairs share one coefficient, whose own value the root would return: the root of a
+// square is exact in binary floating point unless the square underflows.
+double mixFriction(double a, double b) {
+  return a == b && a > 0x1p-500 ? a : std::sqrt(a * b);
+}
 double mixRestitution(double a, double b) { return std::max(a, b); }
 // The softer surface decides how far the load shifts ahead of the contact.
 double mixRollingResistance(double a, double b) { return std::max(a, b); }
@@ -128,7 +132,7 @@ Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, doub
   // m_s. With the row's own effective mass as m_s, a light body under a heavy one gives way by
   // the ratio of their masses; the load's own mass, W / g, would make every loaded contact settle
   // g / omega^2 deep, but only a bounded share of it keeps one pass per substep stable.
-  const double g = settings_.gravity.norm();
+  const double g = gravityNorm_;
   if (!(mass > 0.0) || !(g > 0.0) || !(impulse > 0.0)) return softness;
   const double loadMass = impulse / (h * g);
   return scaleSpringMass(softness, std::clamp(loadMass / mass, 1.0, kMaxLoadStiffening));
@@ -137,6 +141,7 @@ Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, doub
 void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
                             const WorldSettings& settings, double h) {
   settings_ = settings;
+  gravityNorm_ = settings.gravity.norm();
   passAtPrepare_ = pass_;
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
   // stays below about 0.9 (measured: a 55-cube pyramid holds at omega h = 0.79 and 0.92 and
@@ -176,8 +181,10 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
     const Constraint& c = constraints_[k];
     for (std::size_t i = 0; i < c.pointCount; ++i) {
-      push_[c.slotA].reach = std::max(push_[c.slotA].reach, c.points[i].leverA.norm());
-      push_[c.slotB].reach = std::max(push_[c.slotB].reach, c.points[i].leverB.norm());
+      Push& a = push_[c.slotA];
+      Push& b = push_[c.slotB];
+      a.reachSquared = std::max(a.reachSquared, c.points[i].leverA.squaredNorm());
+      b.reachSquared = std::max(b.reachSquared, c.points[i].leverB.squaredNorm());
     }
     for (const std::uint32_t slot : {c.slotA, c.slotB}) {
       const Body& body = *bodies[slot];
@@ -870,11 +877,13 @@ bool ImpulseSolver::mayPush(const Constraint& c, double dt) {
   // The fastest any point of the pair can close the contact this step, from the velocities of
   // now and the relative gravity; an impact later in the step can beat it, and then the velocity
   // rows hold the overlap until the next step's push takes it.
-  double reachA = 0.0, reachB = 0.0;
+  double reachA = 0.0, reachB = 0.0;  // squared until the last: the root of the largest square
   for (std::size_t i = 0; i < c.pointCount; ++i) {
-    reachA = std::max(reachA, c.points[i].leverA.norm());
-    reachB = std::max(reachB, c.points[i].leverB.norm());
+    reachA = std::max(reachA, c.points[i].leverA.squaredNorm());
+    reachB = std::max(reachB, c.points[i].leverB.squaredNorm());
   }
+  reachA = std::sqrt(reachA);
+  reachB = std::sqrt(reachB);
   const double closing = (c.b->linearVelocity() - c.a->linearVelocity()).norm() +
                          c.a->angularVelocity().norm() * reachA +
                          c.b->angularVelocity().norm() * reachB + std::abs(c.normalGravity) * dt;
@@ -924,7 +933,7 @@ void ImpulseSolver::applyPush(double h) {
     // Each body's own bound, after the sweeps: the sum of many contacts' pushes cannot pass it.
     const double speed = push.linear.norm();
     if (speed > limit) push.linear *= limit / speed;
-    const double surfaceSpeed = push.angular.norm() * push.reach;
+    const double surfaceSpeed = push.angular.norm() * std::sqrt(push.reachSquared);
     if (surfaceSpeed > limit) push.angular *= limit / surfaceSpeed;
     Body& body = *bodies_[slot];
     body.position_ += h * push.linear;

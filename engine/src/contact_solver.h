@@ -191,7 +191,9 @@ private:
   /// centre of mass (m), which turns the angular part into a speed at the surface.
   struct Push {
     Vec3 linear = Vec3::Zero(), angular = Vec3::Zero();
-    double reach = 0.0;
+    // m^2: the farthest lever arm's square. Its root, taken where it is read, is the longest
+    // lever (a root is monotonic and correctly rounded), for one root a body, not one a point.
+    double reachSquared = 0.0;
   };
   void applyPushImpulse(const Constraint& c, const Vec3& direction, const Row& row, double impulse);
   double pushRowVelocity(const Constraint& c, const Vec3& direction, const Row& row) const;
@@ -233,6 +235,7 @@ private:
   std::uint64_t pass_ = 0;
   std::uint64_t passAtPrepare_ = 0;
   WorldSettings settings_;
+  double gravityNorm_ = 0.0;  // |settings_.gravity|, for loadSoftness
   Softness contactSoftness_;
   Softness staticSoftness_;  // against static and kinematic bodies: twice as stiff
 };
