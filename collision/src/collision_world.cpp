@@ -211,11 +211,6 @@ void CollisionWorld::update() {
     if (known &&
         detail::refreshFromCache(manifolds_[old], pair.colliderA->cache, pair.colliderB->cache,
                                  margin, impl.refreshedRoom[refreshed])) {
-      // The slots past the points are left as a freshly built manifold leaves them, so that a
-      // saved state does not depend on what the storage held before.
-      Manifold& out = impl.refreshedRoom[refreshed];
-      std::fill(out.points.begin() + static_cast<std::ptrdiff_t>(out.pointCount), out.points.end(),
-                ContactPoint{});
       outcomes[i] = PairOutcome::Reused;
       slots[i] = static_cast<std::uint32_t>(refreshed++);
     } else if (knownApart && detail::stillApart(apart[oldApart], pair.colliderA->cache,
