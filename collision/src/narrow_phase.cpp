@@ -81,8 +81,8 @@ std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const
     const double distance = centres.norm();
     // Concentric balls have no line of centres: FCL picks their normal.
     if (distance > 0.0) {
-      return ballPair(ballA.halfExtents.x(), poseA, ballB.halfExtents.x(), poseB, centres,
-                      distance, margin, apartBy);
+      return ballPair(ballA.halfExtents.x(), poseA, ballB.halfExtents.x(), poseB, centres, distance,
+                      margin, apartBy);
     }
   }
   FclApart apart;

@@ -47,7 +47,8 @@ struct Six {
 // value by value, and where scatterSix wrote the velocities, each load reads exactly what one of
 // its stores wrote, which the processor forwards without waiting for the store.
 template <class B>
-TUMBLE_LANES_INLINE std::pair<B, B> gatherPair(const double* const* from, std::size_t first, std::size_t at) {
+TUMBLE_LANES_INLINE std::pair<B, B> gatherPair(const double* const* from, std::size_t first,
+                                               std::size_t at) {
   B even, odd;
 #if XSIMD_WITH_AVX
   if constexpr (B::size == 4) {
@@ -71,7 +72,7 @@ constexpr bool pairwise() {
 
 template <class B, std::size_t... Lane>
 TUMBLE_LANES_INLINE V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
-                   std::index_sequence<Lane...>) {
+                                       std::index_sequence<Lane...>) {
   using A = typename B::arch_type;
   const auto set = [](auto... values) { return xsimd::kernel::set<A>(B{}, A{}, values...); };
   return {set(from[first + Lane][at]...), set(from[first + Lane][at + 1]...),
@@ -97,7 +98,7 @@ TUMBLE_LANES_INLINE Six<B> gatherSix(const double* const* from, std::size_t firs
 // Back to the lanes in use whose `dynamic` is set: the others are not written.
 template <class B>
 TUMBLE_LANES_INLINE void scatterSix(const Six<B>& six, double* const* to, const LaneScalar& dynamic,
-                std::size_t first, std::size_t lanes) {
+                                    std::size_t first, std::size_t lanes) {
   const auto written = [&](std::size_t lane) {
     return first + lane < lanes && dynamic.lane[first + lane] != 0.0;
   };
@@ -115,8 +116,8 @@ TUMBLE_LANES_INLINE void scatterSix(const Six<B>& six, double* const* to, const 
         const B& pair = pairs[k][lane & 1];
 #if XSIMD_WITH_AVX
         if constexpr (B::size == 4) {
-          _mm_storeu_pd(body + 2 * k, lane < 2 ? _mm256_castpd256_pd128(pair)
-                                               : _mm256_extractf128_pd(pair, 1));
+          _mm_storeu_pd(body + 2 * k,
+                        lane < 2 ? _mm256_castpd256_pd128(pair) : _mm256_extractf128_pd(pair, 1));
           continue;
         }
 #endif
@@ -154,7 +155,8 @@ TUMBLE_LANES_INLINE V3<B> operator+(const V3<B>& a, const V3<B>& b) {
 }
 // Where `mask` is set, `to` becomes `value`; elsewhere it keeps its bits (a signed zero too).
 template <class B>
-TUMBLE_LANES_INLINE void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to, const V3<B>& value) {
+TUMBLE_LANES_INLINE void assignWhere(const typename B::batch_bool_type& mask, V3<B>& to,
+                                     const V3<B>& value) {
   to = {xsimd::select(mask, value.x, to.x), xsimd::select(mask, value.y, to.y),
         xsimd::select(mask, value.z, to.z)};
 }
@@ -174,15 +176,17 @@ struct Lanes {
 
   // a.linearVelocity_ -= (a.inverseMass() * impulse) * direction, and so on, in the lanes of
   // `where`.
-  TUMBLE_LANES_INLINE void applyRow(const Mask& where, const V3<B>& direction, const V3<B>& angularRowA,
-                const V3<B>& angularRowB, const B& inverseMassA, const B& inverseMassB,
-                const B& impulse) {
+  TUMBLE_LANES_INLINE void applyRow(const Mask& where, const V3<B>& direction,
+                                    const V3<B>& angularRowA, const V3<B>& angularRowB,
+                                    const B& inverseMassA, const B& inverseMassB,
+                                    const B& impulse) {
     assignWhere(where && movesA, linearA, linearA - (inverseMassA * impulse) * direction);
     assignWhere(where && movesA, angularA, angularA - impulse * angularRowA);
     assignWhere(where && movesB, linearB, linearB + (inverseMassB * impulse) * direction);
     assignWhere(where && movesB, angularB, angularB + impulse * angularRowB);
   }
-  TUMBLE_LANES_INLINE B rowVelocity(const V3<B>& direction, const V3<B>& crossA, const V3<B>& crossB) const {
+  TUMBLE_LANES_INLINE B rowVelocity(const V3<B>& direction, const V3<B>& crossA,
+                                    const V3<B>& crossB) const {
     return dot(direction, linearB - linearA) + dot(crossB, angularB) - dot(crossA, angularA);
   }
 

@@ -25,12 +25,10 @@ constexpr double kMaxLoadStiffening = 2.0;
 constexpr double kShallowPushShare = 0.125;
 
 // Mixing rules: friction as the geometric mean (a frictionless surface makes any pair slide),
-// restitution as the maximum (a rubber ball bounces on concrete).
-// Most pairs share one coefficient, whose own value the root would return: the root of a
-// square is exact in binary floating point unless the square underflows.
-double mixFriction(double a, double b) {
-  return a == b && a > 0x1p-500 ? a : std::sqrt(a * b);
-}
+// restitution as the maximum (a rubber ball bounces on concrete). Most pairs share one friction
+// coefficient, which is its own geometric mean to the last bit: the root of a square is exact in
+// binary floating point unless the square underflows.
+double mixFriction(double a, double b) { return a == b && a > 0x1p-500 ? a : std::sqrt(a * b); }
 double mixRestitution(double a, double b) { return std::max(a, b); }
 // The softer surface decides how far the load shifts ahead of the contact.
 double mixRollingResistance(double a, double b) { return std::max(a, b); }
@@ -271,10 +269,8 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   c.normalGravity = relativeGravity(*a, *b, settings_.gravity).dot(c.normal);
   // Read only by the rows they bound (solveRollingAndSpin).
   c.spinMass = c.spinningFriction > 0.0 ? angularEffectiveMass(*a, *b, c.normal) : 0.0;
-  c.rollingMass[0] =
-      c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[0]) : 0.0;
-  c.rollingMass[1] =
-      c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[1]) : 0.0;
+  c.rollingMass[0] = c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[0]) : 0.0;
+  c.rollingMass[1] = c.rollingResistance > 0.0 ? angularEffectiveMass(*a, *b, c.tangent[1]) : 0.0;
   c.spinImpulse = 0.0;
   c.lanePoints = nullptr;
   c.lane = 0;

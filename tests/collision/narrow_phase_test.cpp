@@ -1,10 +1,10 @@
 // Narrowphase: every pair of {sphere, box, cone, ground box}, both orders, against geometry
 // worked out by hand. Tolerances: pairs solved in closed form (sphere-sphere by Tumble itself,
-// sphere-box and box-box by FCL) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone go through libccd's
-// MPR, which converges to about 1e-6 on support distances but leaves normals off by up to ~5e-4
-// on the slant for a sphere (measured: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3 for a box
-// vertex pressed into it (measured here), so those are checked to 1e-4 in depth and 3e-3 in
-// normal.
+// sphere-box and box-box by FCL) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone
+// go through libccd's MPR, which converges to about 1e-6 on support distances but leaves normals
+// off by up to ~5e-4 on the slant for a sphere (measured: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3
+// for a box vertex pressed into it (measured here), so those are checked to 1e-4 in depth and 3e-3
+// in normal.
 
 #include <gtest/gtest.h>
 
@@ -122,8 +122,7 @@ TEST(CollisionSphereSphere, AnyPairIsExactToRoundOff) {
   };
   for (int trial = 0; trial < 200; ++trial) {
     const double ra = uniform(0.01, 2.0), rb = uniform(0.01, 2.0);
-    const Vec3 direction =
-        Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
+    const Vec3 direction = Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
     const double distance = (ra + rb) * uniform(0.2, 1.05);
     const Pose pa = at(Vec3(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)),
                        rotation(uniform(0, 6.3), Vec3(uniform(-1, 1), 1.0, uniform(-1, 1))));
