@@ -45,7 +45,8 @@ std::optional<FclContact> checkApart(const Shape& a, const Pose& poseA, const Sh
 
 // Two balls, in closed form: the normal along the line of centres, one point, the gap exact.
 // It is FCL's own answer for a ball pair, without the call around it (a request, a result, a
-// contact list and the normal's refinement), which costs ten times the arithmetic.
+// contact list) and the normal's refinement, which a pile of spheres pays thousands of times a
+// step while it falls (docs/collision.md, "Narrowphase").
 std::optional<Manifold> ballPair(double radiusA, const Pose& poseA, double radiusB,
                                  const Pose& poseB, const Vec3& centres, double distance,
                                  double margin, double* apartBy) {
