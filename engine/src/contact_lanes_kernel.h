@@ -63,36 +63,15 @@ TUMBLE_LANES_INLINE std::pair<B, B> gatherPair(const double* const* from, std::s
   return {xsimd::zip_lo(even, odd), xsimd::zip_hi(even, odd)};
 }
 
-// Whether gatherPair reads this width: two lanes, or four on AVX, where a register has two
-// 128-bit halves.
-template <class B>
-constexpr bool pairwise() {
-  return B::size == 2 || (XSIMD_WITH_AVX && B::size == 4);
-}
-
-template <class B, std::size_t... Lane>
-TUMBLE_LANES_INLINE V3<B> gatherVector(const double* const* from, std::size_t first, std::size_t at,
-                                       std::index_sequence<Lane...>) {
-  using A = typename B::arch_type;
-  const auto set = [](auto... values) { return xsimd::kernel::set<A>(B{}, A{}, values...); };
-  return {set(from[first + Lane][at]...), set(from[first + Lane][at + 1]...),
-          set(from[first + Lane][at + 2]...)};
-}
-
-// Each lane's six doubles, in registers. Registers wider than four lanes are built value by
-// value: storing lanes one by one and then loading them as one register would stall the load
-// until every store had gone through.
+// Each lane's six doubles, in registers. Every width the kernels are built for is two lanes or
+// four on AVX (kLanes is four), which gatherPair reads.
 template <class B>
 TUMBLE_LANES_INLINE Six<B> gatherSix(const double* const* from, std::size_t first) {
-  if constexpr (pairwise<B>()) {
-    const auto [x, y] = gatherPair<B>(from, first, 0);
-    const auto [z, xx] = gatherPair<B>(from, first, 2);
-    const auto [yy, zz] = gatherPair<B>(from, first, 4);
-    return {{x, y, z}, {xx, yy, zz}};
-  } else {
-    return {gatherVector<B>(from, first, 0, std::make_index_sequence<B::size>()),
-            gatherVector<B>(from, first, 3, std::make_index_sequence<B::size>())};
-  }
+  static_assert(B::size == 2 || (XSIMD_WITH_AVX && B::size == 4));
+  const auto [x, y] = gatherPair<B>(from, first, 0);
+  const auto [z, xx] = gatherPair<B>(from, first, 2);
+  const auto [yy, zz] = gatherPair<B>(from, first, 4);
+  return {{x, y, z}, {xx, yy, zz}};
 }
 
 // Back to the lanes in use whose `dynamic` is set: the others are not written.
@@ -102,36 +81,25 @@ TUMBLE_LANES_INLINE void scatterSix(const Six<B>& six, double* const* to, const 
   const auto written = [&](std::size_t lane) {
     return first + lane < lanes && dynamic.lane[first + lane] != 0.0;
   };
-  if constexpr (pairwise<B>()) {
-    // gatherPair backwards: interleaving each pair's first and second doubles gives the pair of
-    // lanes 0 and 2 in one register's halves and of lanes 1 and 3 in the other's.
-    const B pairs[3][2] = {
-        {xsimd::zip_lo(six.first.x, six.first.y), xsimd::zip_hi(six.first.x, six.first.y)},
-        {xsimd::zip_lo(six.first.z, six.second.x), xsimd::zip_hi(six.first.z, six.second.x)},
-        {xsimd::zip_lo(six.second.y, six.second.z), xsimd::zip_hi(six.second.y, six.second.z)}};
-    for (std::size_t lane = 0; lane < B::size; ++lane) {
-      if (!written(lane)) continue;
-      double* body = to[first + lane];
-      for (std::size_t k = 0; k < 3; ++k) {
-        const B& pair = pairs[k][lane & 1];
+  // gatherPair backwards: interleaving each pair's first and second doubles gives the pair of
+  // lanes 0 and 2 in one register's halves and of lanes 1 and 3 in the other's.
+  const B pairs[3][2] = {
+      {xsimd::zip_lo(six.first.x, six.first.y), xsimd::zip_hi(six.first.x, six.first.y)},
+      {xsimd::zip_lo(six.first.z, six.second.x), xsimd::zip_hi(six.first.z, six.second.x)},
+      {xsimd::zip_lo(six.second.y, six.second.z), xsimd::zip_hi(six.second.y, six.second.z)}};
+  for (std::size_t lane = 0; lane < B::size; ++lane) {
+    if (!written(lane)) continue;
+    double* body = to[first + lane];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const B& pair = pairs[k][lane & 1];
 #if XSIMD_WITH_AVX
-        if constexpr (B::size == 4) {
-          _mm_storeu_pd(body + 2 * k,
-                        lane < 2 ? _mm256_castpd256_pd128(pair) : _mm256_extractf128_pd(pair, 1));
-          continue;
-        }
-#endif
-        pair.store_unaligned(body + 2 * k);
+      if constexpr (B::size == 4) {
+        _mm_storeu_pd(body + 2 * k,
+                      lane < 2 ? _mm256_castpd256_pd128(pair) : _mm256_extractf128_pd(pair, 1));
+        continue;
       }
-    }
-  } else {
-    alignas(64) double values[6][B::size];
-    const B* parts[6] = {&six.first.x,  &six.first.y,  &six.first.z,
-                         &six.second.x, &six.second.y, &six.second.z};
-    for (std::size_t k = 0; k < 6; ++k) parts[k]->store_aligned(values[k]);
-    for (std::size_t lane = 0; lane < B::size; ++lane) {
-      if (!written(lane)) continue;
-      for (std::size_t k = 0; k < 6; ++k) to[first + lane][k] = values[k][lane];
+#endif
+      pair.store_unaligned(body + 2 * k);
     }
   }
 }
