@@ -29,33 +29,37 @@ namespace {
 // outweighs handing it to a thread. Reused pairs (about 0.1 us each) stay on the calling thread.
 constexpr std::size_t kPairsPerTask = 16;
 
-// One candidate pair's manifold from the narrowphase into `out`, unless a cheap bound shows the
-// pair apart first; `apartBy` gets a lower bound on the gap when the narrowphase found the pair
-// certainly apart beyond the margin, else NaN. Reads only the pair and writes only its outputs, so
-// pairs may run in any order.
+// Whether a cheap bound shows the pair apart beyond its margin, so that it needs neither the
+// narrowphase nor a manifold's room.
+bool clearlyApart(const detail::Broadphase::Pair& pair, double margin) {
+  const Collider& ca = *pair.colliderA;
+  const Collider& cb = *pair.colliderB;
+  return detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
+         margin + detail::kSeparationSlack;
+}
+
+// One candidate pair's manifold from the narrowphase, built in `out`; `apartBy` gets a lower
+// bound on the gap when the narrowphase found the pair certainly apart beyond the margin, else
+// NaN. Reads only the pair and writes only its outputs, so pairs may run in any order.
 PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out,
                       double& apartBy) {
   apartBy = std::numeric_limits<double>::quiet_NaN();
   const Collider& ca = *pair.colliderA;
   const Collider& cb = *pair.colliderB;
-  if (detail::separationLowerBound(ca.shape, ca.worldPose, cb.shape, cb.worldPose) >
-      margin + detail::kSeparationSlack) {
-    return PairOutcome::Separated;
+  if (!detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape, *cb.fcl, cb.worldPose,
+                              margin, out, &apartBy)) {
+    return PairOutcome::Apart;
   }
-  std::optional<Manifold> m = detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape,
-                                                     *cb.fcl, cb.worldPose, margin, &apartBy);
-  if (!m) return PairOutcome::Apart;
-  m->a = pair.a;
-  m->b = pair.b;
-  m->ownerA = ca.owner;
-  m->ownerB = cb.owner;
-  for (ContactPoint& p : m->contacts()) {
+  out.a = pair.a;
+  out.b = pair.b;
+  out.ownerA = ca.owner;
+  out.ownerB = cb.owner;
+  for (ContactPoint& p : out.contacts()) {
     // The narrowphase anchors are in the shapes' frames; the solver wants the bodies'.
     p.localA = ca.localPose.transformPoint(p.localA);
     p.localB = cb.localPose.transformPoint(p.localB);
   }
-  detail::recordBuild(*m, ca.worldPose, cb.worldPose, margin);
-  out = *m;
+  detail::recordBuild(out, ca.worldPose, cb.worldPose, margin);
   return PairOutcome::Built;
 }
 
@@ -166,25 +170,31 @@ void CollisionWorld::update() {
   budget_.pairsLimited = impl.broadphase.pairs(pairBudget(impl.colliders.size()), impl.rawPairs);
   const std::size_t manifoldLimit = manifoldBudget(impl.colliders.size());
 
-  // Each pair's manifold is worked out on its own, into its own slot, and the slots are read in
-  // pair order afterwards, so the result cannot depend on the threads. The cache's refreshes
-  // come first, on this thread; the pairs it cannot answer go to the narrowphase, in parallel
-  // when there are threads.
+  // Each pair's manifold is worked out on its own, into its own slot of the new manifolds, and
+  // the slots are closed up in pair order afterwards, so the result cannot depend on the threads.
+  // The cache's refreshes come first, on this thread; the pairs it cannot answer go to the
+  // narrowphase, in parallel when there are threads. Every manifold is refreshed or built where
+  // it will stay (or one closing-up move before it), so a pile that rebuilds thousands of
+  // manifolds a step copies each once at most, and keeps two buffers of them, not four.
   std::vector<Manifold>& fresh = impl.spareManifolds;
   std::vector<PairOutcome>& outcomes = impl.pairOutcomes;
   std::vector<Impl::CacheMiss>& misses = impl.cacheMisses;
   std::vector<std::uint32_t>& slots = impl.pairSlots;
+  std::vector<double>& gaps = impl.missGaps;
   const std::size_t pairCount = impl.rawPairs.size();
   outcomes.resize(pairCount);
   slots.resize(pairCount);
   misses.clear();
   const double base = settings_.speculativeMargin;
-  std::size_t refreshed = 0;
-  const auto roomFor = [](std::vector<Manifold>& room, std::size_t count) {
-    if (room.size() < count) {
-      ::tumble::detail::reserveGrowing(room, count);
-      room.resize(room.capacity());
-    }
+  std::size_t used = 0;  // slots of fresh handed out
+  // Room for a manifold per pair, reserved but not touched: a pile being poured would otherwise
+  // reallocate it (and copy it, and fault in every page of the new block) at every doubling.
+  ::tumble::detail::reserveGrowing(fresh, pairCount);
+  const auto slotFor = [&] {
+    // One element at a time: growing to the capacity would construct every manifold of the room
+    // anew each step, hundreds of megabytes in a 100,000-body pile.
+    if (fresh.size() <= used) fresh.emplace_back();
+    return used;
   };
   std::size_t old = 0;       // manifolds_ is sorted by (a, b) as rawPairs is: one merge walk
   std::size_t oldApart = 0;  // and so is apartPairs
@@ -207,27 +217,27 @@ void CollisionWorld::update() {
     const bool knownApart =
         oldApart < apart.size() && apart[oldApart].a == pair.a && apart[oldApart].b == pair.b;
     const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
-    if (known) roomFor(impl.refreshedRoom, refreshed + 1);
-    if (known &&
-        detail::refreshFromCache(manifolds_[old], pair.colliderA->cache, pair.colliderB->cache,
-                                 margin, impl.refreshedRoom[refreshed])) {
+    if (known && detail::refreshFromCache(manifolds_[old], pair.colliderA->cache,
+                                          pair.colliderB->cache, margin, fresh[slotFor()])) {
       outcomes[i] = PairOutcome::Reused;
-      slots[i] = static_cast<std::uint32_t>(refreshed++);
+      slots[i] = static_cast<std::uint32_t>(used++);
     } else if (knownApart && detail::stillApart(apart[oldApart], pair.colliderA->cache,
                                                 pair.colliderB->cache, margin)) {
       outcomes[i] = PairOutcome::KeptApart;
       slots[i] = static_cast<std::uint32_t>(oldApart);
+    } else if (clearlyApart(pair, margin)) {
+      outcomes[i] = PairOutcome::Separated;
     } else {
-      slots[i] = static_cast<std::uint32_t>(misses.size());
+      slots[i] = static_cast<std::uint32_t>(slotFor());
+      ++used;
       misses.push_back({i, margin});
     }
   }
-  roomFor(impl.builtRoom, misses.size());
-  impl.missGaps.resize(misses.size());
+  gaps.resize(used);
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const auto [i, margin] = misses[k];
-      outcomes[i] = buildPair(impl.rawPairs[i], margin, impl.builtRoom[k], impl.missGaps[k]);
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[slots[i]], gaps[slots[i]]);
     }
   });
 
@@ -238,10 +248,10 @@ void CollisionWorld::update() {
   for (std::size_t i = 0; i < pairCount; ++i) {
     if (outcomes[i] == PairOutcome::KeptApart) {
       apartNow.push_back(apart[slots[i]]);
-    } else if (outcomes[i] == PairOutcome::Apart && std::isfinite(impl.missGaps[slots[i]])) {
+    } else if (outcomes[i] == PairOutcome::Apart && std::isfinite(gaps[slots[i]])) {
       const detail::Broadphase::Pair& pair = impl.rawPairs[i];
       apartNow.push_back(detail::recordApart(pair.a, pair.b, pair.colliderA->worldPose,
-                                             pair.colliderB->worldPose, impl.missGaps[slots[i]]));
+                                             pair.colliderB->worldPose, gaps[slots[i]]));
     }
   }
 
@@ -252,11 +262,9 @@ void CollisionWorld::update() {
   cacheStats_ = {};
   std::vector<bool>& reused = impl.reusedManifolds;
   reused.clear();
-  // Its room stays from step to step (it is the last update's manifolds_), so push_back rarely
-  // grows it.
-  fresh.clear();
+  std::size_t kept = 0;  // manifolds closed up at the front of fresh
   for (std::size_t i = 0; i < pairCount; ++i) {
-    if (fresh.size() == manifoldLimit) {
+    if (kept == manifoldLimit) {
       budget_.manifoldsLimited = true;
       break;
     }
@@ -268,12 +276,13 @@ void CollisionWorld::update() {
     if (outcome == PairOutcome::KeptApart) ++cacheStats_.keptApart;
     if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++cacheStats_.narrowphase;
     if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
-    const Manifold& m =
-        outcome == PairOutcome::Reused ? impl.refreshedRoom[slots[i]] : impl.builtRoom[slots[i]];
-    TUMBLE_ASSERT(m.pointCount <= kMaxManifoldPoints);
-    fresh.push_back(m);
+    // Slots were handed out in pair order, so a manifold only ever moves towards the front.
+    if (slots[i] != kept) fresh[kept] = fresh[slots[i]];
+    TUMBLE_ASSERT(fresh[kept].pointCount <= kMaxManifoldPoints);
     reused.push_back(outcome == PairOutcome::Reused);
+    ++kept;
   }
+  fresh.resize(kept);
 
   // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
   std::vector<ContactPair>& begin = impl.spareBegin;

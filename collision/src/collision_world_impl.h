@@ -97,16 +97,11 @@ struct CollisionWorld::Impl {
     double margin;
   };
   std::vector<CacheMiss> cacheMisses;
-  /// Room for the manifolds the cache refreshed and the narrowphase built in the update in
-  /// progress, one slot a pair that needs one (a miss, of which a third in a pile lie apart,
-  /// needs one too). They only grow: resizing down and up again would construct every manifold
-  /// anew each step, hundreds of megabytes in a 100,000-body pile.
-  std::vector<Manifold> refreshedRoom, builtRoom;
-  /// Per candidate pair of the update in progress: its slot in refreshedRoom or builtRoom, or in
-  /// apartPairs for a pair kept apart.
+  /// Per candidate pair of the update in progress: its slot in spareManifolds, or in apartPairs
+  /// for a pair kept apart.
   std::vector<std::uint32_t> pairSlots;
-  /// Per cache miss of the update in progress: a lower bound on the gap if the narrowphase found
-  /// the pair certainly apart beyond the margin, else NaN.
+  /// Per slot of spareManifolds in the update in progress, for a cache miss: a lower bound on the
+  /// gap if the narrowphase found the pair certainly apart beyond the margin, else NaN.
   std::vector<double> missGaps;
   /// The candidate pairs of the last update that lay apart with a measured gap, sorted by (a, b);
   /// and the room the update in progress fills in their place. Not part of the contact state:

@@ -47,19 +47,18 @@ std::optional<FclContact> checkApart(const Shape& a, const Pose& poseA, const Sh
 // It is FCL's own answer for a ball pair, without the call around it (a request, a result, a
 // contact list) and the normal's refinement, which a pile of spheres pays thousands of times a
 // step while it falls (docs/collision.md, "Narrowphase").
-std::optional<Manifold> ballPair(double radiusA, const Pose& poseA, double radiusB,
-                                 const Pose& poseB, const Vec3& centres, double distance,
-                                 double margin, double* apartBy) {
+bool ballPair(double radiusA, const Pose& poseA, double radiusB, const Pose& poseB,
+              const Vec3& centres, double distance, double margin, Manifold& m, double* apartBy) {
   const double depth = radiusA + radiusB - distance;
   if (-depth > margin) {
     if (apartBy) *apartBy = -depth;
-    return std::nullopt;
+    return false;
   }
-  Manifold m;
   m.normal = centres / distance;
   tangentBasis(m.normal, m.tangent1, m.tangent2);
   m.pointCount = 1;
   ContactPoint& p = m.points[0];
+  p = ContactPoint{};
   const Vec3 onA = poseA.position + radiusA * m.normal;
   const Vec3 onB = poseB.position - radiusB * m.normal;
   p.position = 0.5 * (onA + onB);
@@ -67,14 +66,14 @@ std::optional<Manifold> ballPair(double radiusA, const Pose& poseA, double radiu
   p.localA = poseA.orientation.conjugate() * (radiusA * m.normal);
   p.localB = poseB.orientation.conjugate() * (-radiusB * m.normal);
   p.depth = depth;
-  return m;
+  return true;
 }
 
 }  // namespace
 
-std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA,
-                                       const Shape& b, const FclShape& fb, const Pose& poseB,
-                                       double margin, double* apartBy) {
+bool collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA, const Shape& b,
+                    const FclShape& fb, const Pose& poseB, double margin, Manifold& m,
+                    double* apartBy) {
   const BoundingVolume ballA = boundingVolume(a);
   const BoundingVolume ballB = boundingVolume(b);
   if (ballA.isBall && ballB.isBall) {
@@ -83,7 +82,7 @@ std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const
     // Concentric balls have no line of centres: FCL picks their normal.
     if (distance > 0.0) {
       return ballPair(ballA.halfExtents.x(), poseA, ballB.halfExtents.x(), poseB, centres, distance,
-                      margin, apartBy);
+                      margin, m, apartBy);
     }
   }
   FclApart apart;
@@ -92,24 +91,24 @@ std::optional<Manifold> collideChecked(const Shape& a, const FclShape& fa, const
     contact = checkApart(a, poseA, b, poseB, apart, margin, apartBy);
   }
   if (!contact) {
-    return std::nullopt;
+    return false;
   }
   contact = refineNormal(a, poseA, b, poseB, *contact);
   std::array<SurfacePair, kMaxManifoldPoints> pairs;
   const std::size_t count = buildContactPoints(a, poseA, b, poseB, *contact, margin, pairs);
-  Manifold m;
   m.normal = contact->normal;
   tangentBasis(m.normal, m.tangent1, m.tangent2);
   m.pointCount = count;
   for (std::size_t i = 0; i < count; ++i) {
     ContactPoint& p = m.points[i];
+    p = ContactPoint{};
     p.position = 0.5 * (pairs[i].onA + pairs[i].onB);
     p.localA = poseA.inverseTransformPoint(pairs[i].onA);
     p.localB = poseB.inverseTransformPoint(pairs[i].onB);
     p.depth = pairs[i].depth;
     p.id = static_cast<std::uint32_t>(i);
   }
-  return m;
+  return true;
 }
 
 }  // namespace detail
@@ -123,7 +122,9 @@ std::optional<Manifold> collide(const Shape& a, const Pose& poseA, const Shape& 
   detail::requireNonNegative(margin, "margin");
   const detail::FclShapePtr fa = detail::makeFclShape(a);
   const detail::FclShapePtr fb = detail::makeFclShape(b);
-  return detail::collideChecked(a, *fa, checkedA, b, *fb, checkedB, margin);
+  Manifold m;
+  if (!detail::collideChecked(a, *fa, checkedA, b, *fb, checkedB, margin, m)) return std::nullopt;
+  return m;
 }
 
 }  // namespace tumble::collision
