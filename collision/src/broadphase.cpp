@@ -45,7 +45,7 @@ void Broadphase::remove(ColliderId id) {
   index_.erase(it);
 }
 
-void Broadphase::move(ColliderId id, const Aabb& box) {
+void Broadphase::move(ColliderId id, const Aabb& box, const Vec3& travel) {
   auto it = index_.find(id);
   if (it == index_.end()) {
     return;
@@ -54,6 +54,9 @@ void Broadphase::move(ColliderId id, const Aabb& box) {
   p.box = box;
   if (!contains(p.fat, box)) {
     p.fat = box.inflated(kFatAllowance);
+    const Vec3 ahead = kFatTravelSteps * travel;
+    p.fat.min += ahead.cwiseMin(0.0);
+    p.fat.max += ahead.cwiseMax(0.0);
     markDirty(it->second);
   }
 }

@@ -22,6 +22,11 @@ struct Collider;
 
 /// m: how far a box may move past where its fat box was made before the fat box is made again.
 inline constexpr double kFatAllowance = 0.02;
+/// A new fat box also reaches this many steps' travel ahead of its box, so that a body that
+/// falls or flies leaves it every few steps instead of every step: a falling pile otherwise
+/// rebuilds the whole grid each step. Only the cost depends on it: the pairs reported are those of
+/// the given boxes.
+inline constexpr double kFatTravelSteps = 4.0;
 
 /// Which pairs the broadphase never reports: static with static, one owner, groups and masks.
 struct ProxyFilter {
@@ -48,8 +53,9 @@ public:
   /// `collider` is handed back with the pairs; it must outlive the proxy.
   void add(ColliderId id, const Collider* collider, const ProxyFilter& filter, const Aabb& box);
   void remove(ColliderId id);
-  /// The proxy's box becomes `box`; its fat box only when `box` left it.
-  void move(ColliderId id, const Aabb& box);
+  /// The proxy's box becomes `box`; its fat box only when `box` left it. `travel` (m) is how far
+  /// the proxy is expected to move over the coming step, which the new fat box reaches ahead.
+  void move(ColliderId id, const Aabb& box, const Vec3& travel = Vec3::Zero());
 
   /// Replaces `out` with every pair of overlapping boxes the filters let through, sorted by
   /// (a, b), each once, stopping at `limit` of them. Returns whether it stopped there (more

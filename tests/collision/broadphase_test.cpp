@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 #include <vector>
@@ -52,7 +53,8 @@ std::pair<Vec3, Vec3> bruteAabb(const Shape& shape, const Pose& pose) {
 }
 
 std::set<std::pair<ColliderId, ColliderId>> bruteForce(
-    const std::vector<std::pair<ColliderId, Body>>& bodies, double margin) {
+    const std::vector<std::pair<ColliderId, Body>>& bodies, double margin,
+    const std::vector<double>& reach = {}) {
   std::set<std::pair<ColliderId, ColliderId>> pairs;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     for (std::size_t j = i + 1; j < bodies.size(); ++j) {
@@ -64,10 +66,11 @@ std::set<std::pair<ColliderId, ColliderId>> bruteForce(
       }
       auto [loA, hiA] = bruteAabb(a.shape, bodies[i].second.worldPose);
       auto [loB, hiB] = bruteAabb(b.shape, bodies[j].second.worldPose);
-      const double grow = margin / 2;
+      const double growA = margin / 2 + (reach.empty() ? 0.0 : reach[i]);
+      const double growB = margin / 2 + (reach.empty() ? 0.0 : reach[j]);
       bool overlap = true;
       for (int k = 0; k < 3; ++k) {
-        overlap = overlap && loA[k] - grow <= hiB[k] + grow && loB[k] - grow <= hiA[k] + grow;
+        overlap = overlap && loA[k] - growA <= hiB[k] + growB && loB[k] - growB <= hiA[k] + growA;
       }
       if (overlap) {
         pairs.emplace(std::min(bodies[i].first, bodies[j].first),
@@ -117,14 +120,14 @@ private:
 
 void expectSamePairs(const CollisionWorld& world,
                      const std::vector<std::pair<ColliderId, Body>>& bodies, double margin,
-                     unsigned seed, const char* phase) {
+                     unsigned seed, const char* phase, const std::vector<double>& reach = {}) {
   std::vector<std::pair<ColliderId, ColliderId>> got;
   for (const ContactPair& p : world.candidatePairs()) {
     got.emplace_back(p.a, p.b);
   }
   ASSERT_TRUE(std::is_sorted(got.begin(), got.end())) << "seed " << seed;
   ASSERT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate pair";
-  const auto want = bruteForce(bodies, margin);
+  const auto want = bruteForce(bodies, margin, reach);
   const std::set<std::pair<ColliderId, ColliderId>> gotSet(got.begin(), got.end());
   ASSERT_EQ(gotSet, want) << "seed " << seed << " " << phase;
 }
@@ -192,6 +195,56 @@ TEST(CollisionBroadphase, MatchesBruteForceOn500RandomScenes) {
   }
   // The scenes are dense enough that the comparison is not vacuous.
   EXPECT_GT(totalPairs, 5000u);
+}
+
+// Bodies that declare a travel and then move along it, as a falling pile does, keep fat boxes
+// that reach ahead of them; the pairs must still be exactly those of the boxes grown by each
+// body's reach, step after step, also when a body stops, turns back or jumps.
+TEST(CollisionBroadphase, BodiesMovingAlongTheirTravelKeepTheBruteForcePairs) {
+  std::size_t totalPairs = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    Scene scene(seed);
+    CollisionSettings settings;
+    settings.speculativeMargin = scene.uniform(0.0, 0.05);
+    CollisionWorld world(settings);
+    std::vector<std::pair<ColliderId, Body>> bodies;
+    std::vector<Vec3> travel;
+    std::vector<double> turn;
+    const int count = 20 + scene.pick(40);
+    for (int i = 0; i < count; ++i) {
+      Body b = scene.randomBody();
+      bodies.emplace_back(world.add(b.def), b);
+      // Slow and fast ones: a slow body stays inside its fat box for many updates, so that the
+      // kept pairs are brought up to date for a few proxies instead of being found again.
+      const double speed = std::array{0.003, 0.03, 0.3}[static_cast<std::size_t>(scene.pick(3))];
+      travel.push_back(speed *
+                       Vec3(scene.uniform(-1, 1), scene.uniform(-1, 1), scene.uniform(-1, 1)));
+      turn.push_back(scene.pick(2) ? scene.uniform(0.0, 0.1) : 0.0);
+    }
+    std::vector<double> reach(bodies.size());
+    for (int update = 0; update < 12; ++update) {
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        world.setSpeculativeMotion(bodies[i].first, travel[i], turn[i]);
+        reach[i] = travel[i].norm() + turn[i];
+      }
+      world.update();
+      expectSamePairs(world, bodies, settings.speculativeMargin, seed, "moving", reach);
+      totalPairs += world.candidatePairs().size();
+      // Each body moves by its travel, now and then stops, turns back or jumps.
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        Body& b = bodies[i].second;
+        switch (scene.pick(40)) {
+          case 0: travel[i] = Vec3::Zero(); break;
+          case 1: travel[i] = -travel[i]; break;
+          case 2: b.def.bodyPose = scene.randomPose(); break;
+          default: b.def.bodyPose.position += travel[i]; break;
+        }
+        b.worldPose = b.def.bodyPose * b.def.localPose;
+        world.setBodyPose(bodies[i].first, b.def.bodyPose);
+      }
+    }
+  }
+  EXPECT_GT(totalPairs, 10000u);
 }
 
 TEST(CollisionBroadphase, AabbsMatchTheShapes) {
