@@ -653,6 +653,10 @@ void ImpulseSolver::buildLanes() {
   sweep_.clear();
   batches_.clear();
   lanePoints_.clear();
+  // At most a batch per constraint and a batch point per point: reserved, not touched, so that a
+  // pile being poured does not reallocate (and fault in) them at every doubling.
+  detail::reserveGrowing(batches_, constraints_.size());
+  detail::reserveGrowing(lanePoints_, points_.size());
   if (settings_.contactSolver != ContactSolver::SoftStep || laneWidth() == LaneWidth::Scalar)
     return;
   std::uint32_t begin = 0;
