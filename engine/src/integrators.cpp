@@ -68,9 +68,11 @@ void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, i
     const double x2 = half * half;
     // The correction is at most 2e-7 of the leading term, so the one rounding that matters is
     // the last subtraction's: in two million random angles the sine matched libm's in every
-    // bit and the cosine in all but one.
-    hs = half - half * x2 * (1.0 / 6.0 - x2 / 120.0);
-    hc = 1.0 - x2 * (0.5 - x2 / 24.0);
+    // bit and the cosine in all but one. For the same reason the rounded 1/120 and 1/24 stand
+    // in for divisions, whose latency a free body's 31 turns a step, each waiting on the last,
+    // paid in full: over two million more angles (1e-15 to 1e-3) not one result moved a bit.
+    hs = half - half * x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0));
+    hc = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0));
   } else {
     hs = std::sin(half);
     hc = std::cos(half);
@@ -146,9 +148,16 @@ void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principal
   // median moment. |L|^2 is invariant under every part, so its flow (a turn about L by
   // |L| h / I_m) commutes with the rest and is applied once, exactly; only the small remainder,
   // two axis terms, goes through the composition.
+  //
+  // Sorted by moment, ties in axis order: an insertion sort of three, as std::stable_sort would
+  // sort them but without the buffer it asks the heap for at every call.
   std::array<int, 3> byMoment = {0, 1, 2};
-  std::stable_sort(byMoment.begin(), byMoment.end(),
-                   [&](int a, int b) { return principalInertia[a] < principalInertia[b]; });
+  const auto lighter = [&](int a, int b) { return principalInertia[a] < principalInertia[b]; };
+  if (lighter(byMoment[1], byMoment[0])) std::swap(byMoment[0], byMoment[1]);
+  if (lighter(byMoment[2], byMoment[1])) {
+    std::swap(byMoment[1], byMoment[2]);
+    if (lighter(byMoment[1], byMoment[0])) std::swap(byMoment[0], byMoment[1]);
+  }
   const int smallest = byMoment[0], median = byMoment[1], largest = byMoment[2];
   const double reference = principalInertia[median];
   // 1/I_i - 1/I_m, written so that nearly equal moments do not cancel.
