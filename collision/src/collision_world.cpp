@@ -91,7 +91,7 @@ int CollisionWorld::threads() const { return impl_->workers.threads(); }
 
 std::size_t CollisionWorld::colliderCount() const { return impl_->colliders.size(); }
 
-bool CollisionWorld::contains(ColliderId id) const { return impl_->colliders.contains(id); }
+bool CollisionWorld::contains(ColliderId id) const { return impl_->byId.contains(id); }
 
 ColliderId CollisionWorld::add(const ColliderDef& def) {
   // Ids are never reused: past the largest the counter would wrap to 0, then to live ids.
@@ -124,6 +124,7 @@ ColliderId CollisionWorld::add(const ColliderDef& def) {
 void CollisionWorld::remove(ColliderId id) {
   impl_->find(id, "collider");
   impl_->broadphase.remove(id);
+  impl_->byId.erase(id);
   impl_->colliders.erase(id);
 }
 
@@ -144,13 +145,7 @@ void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
   impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
 }
 
-Aabb CollisionWorld::worldAabb(ColliderId id) const {
-  auto it = impl_->colliders.find(id);
-  if (it == impl_->colliders.end()) {
-    tumble::detail::throwField("collider", id, "no such collider");
-  }
-  return it->second.aabb;
-}
+Aabb CollisionWorld::worldAabb(ColliderId id) const { return impl_->find(id, "collider").aabb; }
 
 Manifold* CollisionWorld::findManifold(ColliderId a, ColliderId b) {
   if (b < a) {

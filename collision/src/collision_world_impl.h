@@ -3,6 +3,7 @@
 // collision_world_state.cpp (export, import and rollback).
 
 #include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -78,6 +79,9 @@ struct CollisionWorld::Impl {
   using Collider = detail::Collider;
 
   std::map<ColliderId, Collider> colliders;  // ordered, so every walk over it is deterministic
+  /// The same colliders by id, for the per-step lookups (a pose and a motion per body and step):
+  /// a walk down the tree cost more than what the lookup was for. Looked up only, never walked.
+  std::unordered_map<ColliderId, Collider*> byId;
   detail::FclShapeCache shapes;
   detail::Broadphase broadphase;
   ColliderId nextId = 1;
@@ -123,16 +127,26 @@ struct CollisionWorld::Impl {
   }
 
   Collider& find(ColliderId id, const char* field) {
-    auto it = colliders.find(id);
-    if (it == colliders.end()) {
+    auto it = byId.find(id);
+    if (it == byId.end()) {
       tumble::detail::throwField(field, id, "no such collider");
     }
-    return it->second;
+    return *it->second;
+  }
+  const Collider& find(ColliderId id, const char* field) const {
+    return const_cast<Impl&>(*this).find(id, field);
   }
 
-  /// Registers `c`, already in `colliders` (whose nodes do not move), with the broadphase.
-  void addProxy(ColliderId id, const Collider& c, double margin) {
-    broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
+  /// Registers `c`, already in `colliders` (whose nodes do not move), by id and with the
+  /// broadphase; on an exception, with neither.
+  void addProxy(ColliderId id, Collider& c, double margin) {
+    byId.emplace(id, &c);
+    try {
+      broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
+    } catch (...) {
+      byId.erase(id);
+      throw;
+    }
   }
 
   /// Each box grows by half the margin and by its collider's reach, so two boxes overlap exactly
