@@ -23,13 +23,15 @@ void Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter&
   if (free_.empty()) {
     slot = static_cast<std::uint32_t>(proxies_.size());
     proxies_.emplace_back();  // not dirty
+    boxes_.emplace_back();
   } else {
     slot = free_.back();
     free_.pop_back();
   }
   // A slot emptied since the last update is still listed as dirty; it stays listed once.
   const bool listed = proxies_[slot].dirty;
-  proxies_[slot] = {id, collider, filter, box, box.inflated(kFatAllowance), true, listed};
+  proxies_[slot] = {id, collider, filter, box.inflated(kFatAllowance), true, listed};
+  boxes_[slot] = box;
   index_[id] = slot;
   markDirty(slot);
 }
@@ -51,7 +53,7 @@ void Broadphase::move(ColliderId id, const Aabb& box, const Vec3& travel) {
     return;
   }
   Proxy& p = proxies_[it->second];
-  p.box = box;
+  boxes_[it->second] = box;
   if (!contains(p.fat, box)) {
     p.fat = box.inflated(kFatAllowance);
     const Vec3 ahead = kFatTravelSteps * travel;
@@ -186,10 +188,8 @@ bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   }
   if (fatPairsValid_) {
     for (const FatPair& f : fatPairs_) {
-      const Proxy& p = proxies_[f.proxyA];
-      const Proxy& q = proxies_[f.proxyB];
-      if (p.box.overlaps(q.box)) {
-        out.push_back({f.a, f.b, p.collider, q.collider});
+      if (boxes_[f.proxyA].overlaps(boxes_[f.proxyB])) {
+        out.push_back({f.a, f.b, proxies_[f.proxyA].collider, proxies_[f.proxyB].collider});
       }
     }
     // The fat pairs number at most `limit`, so the given ones do too.

@@ -67,7 +67,6 @@ private:
     ColliderId id = 0;
     const Collider* collider = nullptr;
     ProxyFilter filter;
-    Aabb box;
     Aabb fat;
     bool alive = false;
     // Its fat box was made (or it came) since the pairs were last brought up to date.
@@ -88,7 +87,7 @@ private:
   bool gridPairs(bool useFat, std::size_t limit, std::vector<FatPair>& out);
   bool accepts(const Proxy& x, const Proxy& y) const;
   const Aabb& boxOf(std::uint32_t slot, bool useFat) const {
-    return useFat ? proxies_[slot].fat : proxies_[slot].box;
+    return useFat ? proxies_[slot].fat : boxes_[slot];
   }
   /// order_ becomes the live proxies' slots, in slot order.
   void listLiveProxies();
@@ -98,6 +97,9 @@ private:
   bool updateFatPairs(std::size_t limit);
 
   std::vector<Proxy> proxies_;
+  // Each proxy's box, by slot, apart from the rest of it: every update tests each kept pair's two
+  // boxes, and side by side they stay in the nearest cache.
+  std::vector<Aabb> boxes_;
   std::vector<std::uint32_t> free_;
   // Looked up by id only, never iterated, so its hash order cannot reach any output.
   std::unordered_map<ColliderId, std::uint32_t> index_;
