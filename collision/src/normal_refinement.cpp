@@ -29,12 +29,16 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
   // Bounded: each accepted move lowers the overlap, but on a nearly flat stretch (deep overlap of
   // round shapes) it may do so by round-off for a long time.
   int moves = 0;
-  for (double stepAngle = 0.1; stepAngle > 1e-5 && moves < kMaxMoves; ++moves) {
-    Vec3 u, v;
-    tangentBasis(n, u, v);
+  // The basis moves with n and the step's tangent with the step only, so each is made again only
+  // when those change: most iterations of a converged search just halve the step.
+  Vec3 u, v;
+  tangentBasis(n, u, v);
+  double stepAngle = 0.1;
+  double reach = std::tan(stepAngle);
+  for (; stepAngle > 1e-5 && moves < kMaxMoves; ++moves) {
     bool improved = false;
     for (const Vec3& move : {u, Vec3(-u), v, Vec3(-v)}) {
-      const Vec3 trial = (n + std::tan(stepAngle) * move).normalized();
+      const Vec3 trial = (n + reach * move).normalized();
       const double o = overlapAlong(a, poseA, b, poseB, trial);
       if (o < overlap) {
         overlap = o;
@@ -43,7 +47,12 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
         break;
       }
     }
-    if (!improved) stepAngle *= 0.5;
+    if (improved) {
+      tangentBasis(n, u, v);
+    } else {
+      stepAngle *= 0.5;
+      reach = std::tan(stepAngle);
+    }
   }
   return n;
 }
