@@ -114,8 +114,11 @@ struct ShapeKind<Cone> {
 
   static double supportReach(const Cone& cone, const Vec3& local) {
     const double apex = 0.5 * cone.height * local.y();
-    const double rim =
-        -0.5 * cone.height * local.y() + cone.radius * std::hypot(local.x(), local.z());
+    // `local` is a unit direction, so its squares can neither overflow nor matter when they
+    // underflow: a plain root, where std::hypot's guards against both took 8% of a settling
+    // pile's step (the normal polish asks for it about a hundred times a cone pair).
+    const double radial = std::sqrt(local.x() * local.x() + local.z() * local.z());
+    const double rim = -0.5 * cone.height * local.y() + cone.radius * radial;
     return std::max(apex, rim);
   }
 
