@@ -118,6 +118,17 @@ private:
   std::mt19937 rng_;
 };
 
+/// 20 to 59 random colliders added to `world`, each with its id.
+std::vector<std::pair<ColliderId, Body>> addRandomBodies(Scene& scene, CollisionWorld& world) {
+  std::vector<std::pair<ColliderId, Body>> bodies;
+  const int count = 20 + scene.pick(40);
+  for (int i = 0; i < count; ++i) {
+    Body b = scene.randomBody();
+    bodies.emplace_back(world.add(b.def), b);
+  }
+  return bodies;
+}
+
 void expectSamePairs(const CollisionWorld& world,
                      const std::vector<std::pair<ColliderId, Body>>& bodies, double margin,
                      unsigned seed, const char* phase, const std::vector<double>& reach = {}) {
@@ -139,12 +150,7 @@ TEST(CollisionBroadphase, MatchesBruteForceOn500RandomScenes) {
     CollisionSettings settings;
     settings.speculativeMargin = scene.uniform(0.0, 0.1);
     CollisionWorld world(settings);
-    std::vector<std::pair<ColliderId, Body>> bodies;
-    const int count = 20 + scene.pick(40);
-    for (int i = 0; i < count; ++i) {
-      Body b = scene.randomBody();
-      bodies.emplace_back(world.add(b.def), b);
-    }
+    std::vector<std::pair<ColliderId, Body>> bodies = addRandomBodies(scene, world);
     world.update();
     expectSamePairs(world, bodies, settings.speculativeMargin, seed, "after build");
     totalPairs += world.candidatePairs().size();
@@ -207,13 +213,10 @@ TEST(CollisionBroadphase, BodiesMovingAlongTheirTravelKeepTheBruteForcePairs) {
     CollisionSettings settings;
     settings.speculativeMargin = scene.uniform(0.0, 0.05);
     CollisionWorld world(settings);
-    std::vector<std::pair<ColliderId, Body>> bodies;
+    std::vector<std::pair<ColliderId, Body>> bodies = addRandomBodies(scene, world);
     std::vector<Vec3> travel;
     std::vector<double> turn;
-    const int count = 20 + scene.pick(40);
-    for (int i = 0; i < count; ++i) {
-      Body b = scene.randomBody();
-      bodies.emplace_back(world.add(b.def), b);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
       // Slow and fast ones: a slow body stays inside its fat box for many updates, so that the
       // kept pairs are brought up to date for a few proxies instead of being found again.
       const double speed = std::array{0.003, 0.03, 0.3}[static_cast<std::size_t>(scene.pick(3))];
