@@ -26,8 +26,7 @@ double millisecondsBetween(Clock::time_point from, Clock::time_point to) {
 
 // The processor's time-stamp counter where it has one: a read costs a few nanoseconds where the
 // system clock's costs tens, and a step reads it some fifty times, which in a small scene was a
-// sixth of the step. Its rate need not be known: World::step scales a step's stage readings to
-// the clock's reading of the whole step.
+// sixth of the step. Its rate is learnt from the steady clock (TickRate).
 std::uint64_t ticks() {
 #if defined(__x86_64__) || defined(__i386__)
   return __builtin_ia32_rdtsc();
@@ -35,6 +34,45 @@ std::uint64_t ticks() {
   return static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
 #endif
 }
+
+// Milliseconds per tick, learnt on each thread from the steady clock. The clock's read costs tens
+// of nanoseconds on a virtual machine, two a step were a twentieth of a lone body's step, so a
+// step reads it only while the rate is being learnt (the first half millisecond or so of steps)
+// and then once in every span of kRefresh ticks, to sharpen the rate over a longer base.
+class TickRate {
+public:
+  bool learnt() const { return msPerTick_ > 0.0; }
+
+  // The clock read `time` at `now` ticks.
+  void observe(std::uint64_t now, Clock::time_point time) {
+    // A first reading, or a counter that went back (a thread moved to a lagging core): start over.
+    if (!started_ || now <= originTicks_) {
+      started_ = true;
+      originTicks_ = lastTicks_ = now;
+      originTime_ = time;
+      return;
+    }
+    lastTicks_ = now;
+    if (now - originTicks_ >= kLearn)
+      msPerTick_ = millisecondsBetween(originTime_, time) / static_cast<double>(now - originTicks_);
+  }
+
+  double msPerTick(std::uint64_t now) {
+    if (now < lastTicks_ || now - lastTicks_ >= kRefresh) observe(now, Clock::now());
+    return msPerTick_;
+  }
+
+private:
+  static constexpr std::uint64_t kLearn = std::uint64_t{1} << 20;    // about 0.5 ms at 2 GHz
+  static constexpr std::uint64_t kRefresh = std::uint64_t{1} << 24;  // about 8 ms
+  bool started_ = false;
+  std::uint64_t originTicks_ = 0;
+  std::uint64_t lastTicks_ = 0;
+  Clock::time_point originTime_;
+  double msPerTick_ = 0.0;
+};
+
+thread_local TickRate tickRate;
 
 // Charges the ticks since its last charge to one stage, so each stage is timed by one line.
 class StageClock {
@@ -60,8 +98,10 @@ void World::step(double dt) {
     reason << "a time step must be finite, greater than zero and at most " << kMaxTimeStep << " s";
     detail::throwField("dt", dt, reason.str());
   }
-  const Clock::time_point start = Clock::now();
+  const bool byClock = !tickRate.learnt();
+  const Clock::time_point start = byClock ? Clock::now() : Clock::time_point{};
   const std::uint64_t startTicks = ticks();
+  if (byClock) tickRate.observe(startTicks, start);
   // Each piece collides again, so a step of 1 s keeps its contacts as twenty of 50 ms would;
   // damping and sleeping see the whole step, so per-frame damping stays per call.
   const int pieces = static_cast<int>(std::ceil(dt / kLongestContactStep));
@@ -127,10 +167,18 @@ void World::step(double dt) {
   ++steps_;
   tail.charge(&StepProfile::finalizeBodies);
   const std::uint64_t endTicks = ticks();
-  profile.total = millisecondsBetween(start, Clock::now());
-  // The stages were read in ticks: each gets its share of the clock's whole step.
-  const double msPerTick =
-      endTicks > startTicks ? profile.total / static_cast<double>(endTicks - startTicks) : 0.0;
+  const double stepTicks = endTicks > startTicks ? static_cast<double>(endTicks - startTicks) : 0.0;
+  double msPerTick = 0.0;
+  if (byClock) {
+    const Clock::time_point end = Clock::now();
+    tickRate.observe(endTicks, end);
+    profile.total = millisecondsBetween(start, end);
+    // While the rate is learnt, the stages get their shares of the clock's whole step.
+    if (stepTicks > 0.0) msPerTick = profile.total / stepTicks;
+  } else {
+    msPerTick = tickRate.msPerTick(endTicks);
+    profile.total = stepTicks * msPerTick;
+  }
   for (const StepProfile::Stage& stage : StepProfile::kStages) profile.*stage.ms *= msPerTick;
   profile_ = profile;
 }
