@@ -54,44 +54,82 @@ Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInerti
 
 namespace {
 
-// Below this half angle (rad) the sine and cosine come from their Taylor series: the first
-// omitted terms, x^7 / 5040 and x^6 / 720, are under 1e-19 relative to them, far below a double's
-// rounding, while a resting body (turning by micro-radians a substep) no longer pays for libm.
-constexpr double kSeriesHalfAngle = 1e-3;
+// Below this half angle (rad) the sines and cosines of a turn come from their Taylor series to
+// the fifth and fourth power: the first omitted terms, x^7 / 5040 and x^6 / 720, are under 1e-19
+// relative to them at the whole angle, far below a double's rounding, while a resting body
+// (turning by micro-radians a substep) no longer pays for libm.
+constexpr double kShortSeriesHalfAngle = 1e-3;
+// Below this one, to the seventh and sixth power: the omitted x^9 / 9! and x^8 / 8! are under
+// 1e-18 relative at the whole angle. A quarter of a spinning box's turns fall between the two.
+constexpr double kLongSeriesHalfAngle = 1e-2;
+
+struct SineCosine {
+  double sine, cosine;
+};
+
+// The correction is at most 7e-7 of the leading term, so the one rounding that matters is the
+// last subtraction's: over two million random angles from 1e-15 to 2e-3 the sine differed from
+// libm's in one and the cosine in eight, each by one unit in the last place; the long series, from
+// 1e-3 to 2e-2, in 43 and 489, by one unit too. The rounded 1/120 and 1/24 stand in for
+// divisions, whose latency a free body's 31 turns a step, each waiting on the last, paid in full.
+inline SineCosine shortSeries(double x) {
+  const double x2 = x * x;
+  return {x - x * x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0)), 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0))};
+}
+
+inline SineCosine longSeries(double x) {
+  const double x2 = x * x;
+  return {x - x * x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0))),
+          1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0)))};
+}
+
+// A turn's sines and cosines: of its angle, for the momentum, and of its half, for the quaternion.
+// The momentum's turn waits on the last turn's momentum while the quaternion's waits on nothing,
+// so the angle's own series (a shorter chain than doubling the half angle's) runs beside the half
+// angle's.
+struct TurnTrig {
+  SineCosine whole, half;
+};
+
+inline TurnTrig turnTrig(double angle) {
+  const double half = 0.5 * angle;
+  if (std::abs(half) < kShortSeriesHalfAngle) return {shortSeries(angle), shortSeries(half)};
+  if (std::abs(half) < kLongSeriesHalfAngle) return {longSeries(angle), longSeries(half)};
+  const SineCosine h{std::sin(half), std::cos(half)};
+  return {{2.0 * h.sine * h.cosine, 1.0 - 2.0 * h.sine * h.sine}, h};
+}
 
 // The exact flow of c L_i^2 / 2 for `axisRate` c: the body turns about its axis i at c L_i.
-// Quaternion and momentum are updated in place, from one sine and cosine of the half angle.
-void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
-  const double half = 0.5 * t * axisRate * bodyMomentum[axis];
-  double hs, hc;
-  if (std::abs(half) < kSeriesHalfAngle) {
-    const double x2 = half * half;
-    // The correction is at most 2e-7 of the leading term, so the one rounding that matters is
-    // the last subtraction's: in two million random angles the sine matched libm's in every
-    // bit and the cosine in all but one. For the same reason the rounded 1/120 and 1/24 stand
-    // in for divisions, whose latency a free body's 31 turns a step, each waiting on the last,
-    // paid in full: over two million more angles (1e-15 to 1e-3) not one result moved a bit.
-    hs = half - half * x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0));
-    hc = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0));
-  } else {
-    hs = std::sin(half);
-    hc = std::cos(half);
-  }
-  const double c = 1.0 - 2.0 * hs * hs;
-  const double s = 2.0 * hs * hc;
-  const int j = (axis + 1) % 3;
-  const int k = (axis + 2) % 3;
-  const double lj = bodyMomentum[j];
-  const double lk = bodyMomentum[k];
-  bodyMomentum[j] = c * lj + s * lk;
-  bodyMomentum[k] = -s * lj + c * lk;
-  // orientation * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
-  double* q = orientation.coeffs().data();  // x, y, z, w
-  const double w = q[3], qa = q[axis], qj = q[j], qk = q[k];
+// Quaternion (x, y, z, w) and momentum are updated in place. The axis is a template argument so
+// that a chain of turns keeps both in registers: read through memory with a run-time index, each
+// turn waited on a store of the last.
+template <int Axis>
+[[gnu::always_inline]] inline void turnAbout(double* q, double* momentum, double axisRate,
+                                             double t) {
+  constexpr int j = (Axis + 1) % 3;
+  constexpr int k = (Axis + 2) % 3;
+  const TurnTrig r = turnTrig(t * axisRate * momentum[Axis]);
+  const double lj = momentum[j];
+  const double lk = momentum[k];
+  momentum[j] = r.whole.cosine * lj + r.whole.sine * lk;
+  momentum[k] = -r.whole.sine * lj + r.whole.cosine * lk;
+  // q * [hc, hs e_axis], written out: the axis quaternion has one non-zero component.
+  const double hs = r.half.sine, hc = r.half.cosine;
+  const double w = q[3], qa = q[Axis], qj = q[j], qk = q[k];
   q[3] = hc * w - hs * qa;
-  q[axis] = hc * qa + hs * w;
+  q[Axis] = hc * qa + hs * w;
   q[j] = hc * qj + hs * qk;
   q[k] = hc * qk - hs * qj;
+}
+
+void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
+  double* q = orientation.coeffs().data();
+  double* momentum = bodyMomentum.data();
+  switch (axis) {
+    case 0: turnAbout<0>(q, momentum, axisRate, t); break;
+    case 1: turnAbout<1>(q, momentum, axisRate, t); break;
+    default: turnAbout<2>(q, momentum, axisRate, t); break;
+  }
 }
 
 // The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
@@ -132,14 +170,46 @@ void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalIner
 
 namespace {
 
-// Kahan and Li's symmetric 15-stage composition of order 8 ("s15odr8"): the first seven weights;
-// the eighth, in the middle, is whatever makes the weights sum to one, and the last seven mirror
-// the first.
+// Kahan and Li's symmetric 15-stage composition of order 8 ("s15odr8"): seven weights, the
+// eighth in the middle, which is whatever makes the weights sum to one, and the first seven
+// mirrored.
 constexpr std::array<double, 7> kOrder8Weights = {
     0.74167036435061295344822780,  -0.40910082580003159399730010, 0.19075471029623837995387626,
     -0.57386247111608226665638773, 0.29906418130365592384446354,  0.33462491824529818378495798,
     0.31529309239676659663205666,
 };
+
+constexpr std::array<double, 15> kOrder8Stages = [] {
+  std::array<double, 15> stages{};
+  double middle = 1.0;
+  for (std::size_t i = 0; i < kOrder8Weights.size(); ++i) {
+    stages[i] = stages[stages.size() - 1 - i] = kOrder8Weights[i];
+    middle -= 2.0 * kOrder8Weights[i];
+  }
+  stages[kOrder8Weights.size()] = middle;
+  return stages;
+}();
+
+// The remainder's two axis terms through the composition, in place: each Strang stage is
+// outer(w/2) inner(w) outer(w/2), and the outer half-turns of neighbouring stages are merged into
+// one, so the 15 stages cost 31 turns.
+template <int Smallest, int Largest>
+void composeRemainder(Quat& orientation, Vec3& bodyMomentum, double outerRate, double innerRate,
+                      double h) {
+  double q[4], momentum[3];
+  std::copy_n(orientation.coeffs().data(), 4, q);
+  std::copy_n(bodyMomentum.data(), 3, momentum);
+  double pending = 0.0;
+  for (const double weight : kOrder8Stages) {
+    const double t = weight * h;
+    turnAbout<Smallest>(q, momentum, outerRate, pending + 0.5 * t);
+    turnAbout<Largest>(q, momentum, innerRate, t);
+    pending = 0.5 * t;
+  }
+  turnAbout<Smallest>(q, momentum, outerRate, pending);
+  std::copy_n(q, 4, orientation.coeffs().data());
+  std::copy_n(momentum, 3, bodyMomentum.data());
+}
 
 }  // namespace
 
@@ -160,28 +230,20 @@ void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principal
   }
   const int smallest = byMoment[0], median = byMoment[1], largest = byMoment[2];
   const double reference = principalInertia[median];
+  Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
   // 1/I_i - 1/I_m, written so that nearly equal moments do not cancel.
   const double outerRate =
       (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
   const double innerRate =
       (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
-
-  Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
-  double middleWeight = 1.0;
-  for (double weight : kOrder8Weights) middleWeight -= 2.0 * weight;
-  // Each Strang stage is outer(w/2) inner(w) outer(w/2); the outer half-turns of neighbouring
-  // stages are merged into one, so the 15 stages cost 31 turns.
-  double pending = 0.0;
-  auto stage = [&](double weight) {
-    const double t = weight * h;
-    turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending + 0.5 * t);
-    turnAboutBodyAxis(orientation, bodyMomentum, innerRate, largest, t);
-    pending = 0.5 * t;
-  };
-  for (double weight : kOrder8Weights) stage(weight);
-  stage(middleWeight);
-  for (auto it = kOrder8Weights.rbegin(); it != kOrder8Weights.rend(); ++it) stage(*it);
-  turnAboutBodyAxis(orientation, bodyMomentum, outerRate, smallest, pending);
+  switch (3 * smallest + largest) {
+    case 1: composeRemainder<0, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    case 2: composeRemainder<0, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    case 3: composeRemainder<1, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    case 5: composeRemainder<1, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    case 6: composeRemainder<2, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    default: composeRemainder<2, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+  }
 
   const double momentum = bodyMomentum.norm();
   if (momentum > 0.0) {

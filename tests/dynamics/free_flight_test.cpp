@@ -161,17 +161,25 @@ TEST(FreeFlight, TheTutorialSettingsKeepTheChaptersSubsteps) {
 // (the middle turn of the splitting) at 0.2 rad/s, each of its turns has a half angle of 8e-4 rad,
 // near the series' limit, where a wrong term would show most: after 1,200 of them the box must
 // be where the exact rotation puts it.
-TEST(FreeFlight, ASlowSplitTurnIsTheExactRotation) {
+// A spin about the intermediate axis alone is a steady turn, which the split takes as two exact
+// half turns a step. The rates put the half angles under the short series' bound (0.2 rad/s),
+// between it and the long series' bound (2 rad/s) and past both, where libm is called (20 rad/s).
+TEST(FreeFlight, ASplitTurnAboutOneAxisIsTheExactRotation) {
   const Vec3 inertia = solidCuboidMass(1.0, Vec3(0.5, 1.0, 1.5)).principalInertia;
-  const double rate = 0.2, dt = 1.0 / 60.0;
-  Quat q = Quat::Identity();
-  Vec3 omega(0.0, rate, 0.0);
+  const double dt = 1.0 / 60.0;
   const SplittingAxes axes = defaultSplittingAxes(inertia, 2);
   ASSERT_EQ(axes[1], 1);  // y, the intermediate axis, turns by 0.5 dt twice a step
-  for (int i = 0; i < 600; ++i) splitFreeRotation(q, omega, inertia, dt, 2, axes);
-  const Quat exact(Eigen::AngleAxisd(rate * 600 * dt, Vec3::UnitY()));
-  EXPECT_LT((q.coeffs() - exact.coeffs()).norm(), 1e-13);
-  EXPECT_LT((omega - Vec3(0.0, rate, 0.0)).norm(), 1e-15);
+  for (const double rate : {0.2, 2.0, 20.0}) {
+    Quat q = Quat::Identity();
+    Vec3 omega(0.0, rate, 0.0);
+    for (int i = 0; i < 600; ++i) splitFreeRotation(q, omega, inertia, dt, 2, axes);
+    const Quat exact(Eigen::AngleAxisd(rate * 600 * dt, Vec3::UnitY()));
+    // Six hundred steps of round-off in a unit quaternion, and in the rate.
+    EXPECT_LT(std::min((q.coeffs() - exact.coeffs()).norm(), (q.coeffs() + exact.coeffs()).norm()),
+              1e-13)
+        << "rate " << rate;
+    EXPECT_LT((omega - Vec3(0.0, rate, 0.0)).norm(), 1e-15 * rate) << "rate " << rate;
+  }
 }
 
 }  // namespace
