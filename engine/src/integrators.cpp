@@ -10,48 +10,6 @@
 #include "tumble/world.h"
 
 namespace tumble {
-Quat integrateOrientation(const Quat& orientation, const Vec3& omega, double h,
-                          RotationUpdate update) {
-  if (update == RotationUpdate::Tutorial) {
-    const Quat omegaQuat(0.0, 0.5 * h * omega.x(), 0.5 * h * omega.y(), 0.5 * h * omega.z());
-    Quat next = orientation;
-    next.coeffs() += (omegaQuat * orientation).coeffs();
-    return next.normalized();
-  }
-  const double angle = omega.norm() * h;
-  if (angle == 0.0) {
-    return orientation;
-  }
-  const Quat turn(Eigen::AngleAxisd(angle, omega / omega.norm()));
-  // Renormalising costs little and stops round-off from accumulating over millions of steps.
-  return (turn * orientation).normalized();
-}
-
-double dampingFactor(DampingModel model, double c, double dt) {
-  if (c == 0.0) {
-    return 1.0;
-  }
-  if (model == DampingModel::PerFrame) {
-    // The chapter's factor goes negative past dt = 1/c; clamp so damping never reverses motion.
-    return std::max(0.0, 1.0 - c * dt);
-  }
-  return std::exp(-c * dt);
-}
-
-Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInertia,
-                            const Vec3& omega, double h) {
-  // Body space keeps the inertia constant, so the residual and its Jacobian are cheap:
-  //   f(w) = I (w - w0) + h w x (I w),   J = I + h (skew(w) I - skew(I w)).
-  // Starting the Newton iteration at w0 makes the first residual h w0 x (I w0).
-  const Vec3 w0 = orientation.conjugate() * omega;
-  const Mat3 inertia = principalInertia.asDiagonal();
-  const Vec3 angularMomentum = principalInertia.cwiseProduct(w0);
-  const Vec3 residual = h * w0.cross(angularMomentum);
-  const Mat3 jacobian = inertia + h * (skew(w0) * inertia - skew(angularMomentum));
-  const Vec3 w1 = w0 - jacobian.partialPivLu().solve(residual);
-  return orientation * w1;
-}
-
 namespace {
 
 // Below this half angle (rad) the sines and cosines of a turn come from their Taylor series to
@@ -83,6 +41,63 @@ inline SineCosine longSeries(double x) {
           1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0)))};
 }
 
+// sin and cos of `x`, from the series where they are exact to rounding.
+inline SineCosine sineCosine(double x) {
+  if (std::abs(x) < kShortSeriesHalfAngle) return shortSeries(x);
+  if (std::abs(x) < kLongSeriesHalfAngle) return longSeries(x);
+  return {std::sin(x), std::cos(x)};
+}
+
+}  // namespace
+
+Quat integrateOrientation(const Quat& orientation, const Vec3& omega, double h,
+                          RotationUpdate update) {
+  if (update == RotationUpdate::Tutorial) {
+    const Quat omegaQuat(0.0, 0.5 * h * omega.x(), 0.5 * h * omega.y(), 0.5 * h * omega.z());
+    Quat next = orientation;
+    next.coeffs() += (omegaQuat * orientation).coeffs();
+    return next.normalized();
+  }
+  const double angle = omega.norm() * h;
+  if (angle == 0.0) {
+    return orientation;
+  }
+  // A resting body turns by micro-radians a substep: the half angle's sine and cosine come from
+  // the series, as Eigen::AngleAxisd would take them from libm.
+  const SineCosine half = sineCosine(0.5 * angle);
+  const Vec3 axis = half.sine * (omega / omega.norm());
+  const Quat turn(half.cosine, axis.x(), axis.y(), axis.z());
+  // Renormalising costs little and stops round-off from accumulating over millions of steps.
+  return (turn * orientation).normalized();
+}
+
+double dampingFactor(DampingModel model, double c, double dt) {
+  if (c == 0.0) {
+    return 1.0;
+  }
+  if (model == DampingModel::PerFrame) {
+    // The chapter's factor goes negative past dt = 1/c; clamp so damping never reverses motion.
+    return std::max(0.0, 1.0 - c * dt);
+  }
+  return std::exp(-c * dt);
+}
+
+Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInertia,
+                            const Vec3& omega, double h) {
+  // Body space keeps the inertia constant, so the residual and its Jacobian are cheap:
+  //   f(w) = I (w - w0) + h w x (I w),   J = I + h (skew(w) I - skew(I w)).
+  // Starting the Newton iteration at w0 makes the first residual h w0 x (I w0).
+  const Vec3 w0 = orientation.conjugate() * omega;
+  const Mat3 inertia = principalInertia.asDiagonal();
+  const Vec3 angularMomentum = principalInertia.cwiseProduct(w0);
+  const Vec3 residual = h * w0.cross(angularMomentum);
+  const Mat3 jacobian = inertia + h * (skew(w0) * inertia - skew(angularMomentum));
+  const Vec3 w1 = w0 - jacobian.partialPivLu().solve(residual);
+  return orientation * w1;
+}
+
+namespace {
+
 // A turn's sines and cosines: of its angle, for the momentum, and of its half, for the quaternion.
 // The momentum's turn waits on the last turn's momentum while the quaternion's waits on nothing,
 // so the angle's own series (a shorter chain than doubling the half angle's) runs beside the half
@@ -95,7 +110,7 @@ inline TurnTrig turnTrig(double angle) {
   const double half = 0.5 * angle;
   if (std::abs(half) < kShortSeriesHalfAngle) return {shortSeries(angle), shortSeries(half)};
   if (std::abs(half) < kLongSeriesHalfAngle) return {longSeries(angle), longSeries(half)};
-  const SineCosine h{std::sin(half), std::cos(half)};
+  const SineCosine h = sineCosine(half);
   return {{2.0 * h.sine * h.cosine, 1.0 - 2.0 * h.sine * h.sine}, h};
 }
 
