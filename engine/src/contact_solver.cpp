@@ -101,7 +101,10 @@ double frictionMass(const Body& a, const Body& b, const ImpulseSolver::Row& firs
   const double k22 =
       linear + second.crossA.dot(second.angularA) + second.crossB.dot(second.angularB);
   const double k12 = first.crossA.dot(second.angularA) + first.crossB.dot(second.angularB);
-  const double largest = 0.5 * (k11 + k22) + std::hypot(0.5 * (k11 - k22), k12);
+  // A plain root: the entries are inverse masses and inertias, whose squares neither overflow
+  // nor underflow, and std::hypot's guards against both were a fortieth of a pyramid's step.
+  const double halfGap = 0.5 * (k11 - k22);
+  const double largest = 0.5 * (k11 + k22) + std::sqrt(halfGap * halfGap + k12 * k12);
   return largest > 0.0 ? 1.0 / largest : 0.0;
 }
 
