@@ -41,13 +41,15 @@ bool clearlyApart(const detail::Broadphase::Pair& pair, double margin) {
 // One candidate pair's manifold from the narrowphase, built in `out`; `apartBy` gets a lower
 // bound on the gap when the narrowphase found the pair certainly apart beyond the margin, else
 // NaN. Reads only the pair and writes only its outputs, so pairs may run in any order.
-PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, Manifold& out,
-                      double& apartBy) {
+PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, const Manifold* last,
+                      Manifold& out, double& apartBy) {
   apartBy = std::numeric_limits<double>::quiet_NaN();
   const Collider& ca = *pair.colliderA;
   const Collider& cb = *pair.colliderB;
+  Vec3 hint;
+  if (last && last->build.valid) hint = ca.worldPose.orientation * last->build.normalInA;
   if (!detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape, *cb.fcl, cb.worldPose,
-                              margin, out, &apartBy)) {
+                              margin, out, &apartBy, last && last->build.valid ? &hint : nullptr)) {
     return PairOutcome::Apart;
   }
   out.a = pair.a;
@@ -225,14 +227,14 @@ void CollisionWorld::update() {
     } else {
       slots[i] = static_cast<std::uint32_t>(slotFor());
       ++used;
-      misses.push_back({i, margin});
+      misses.push_back({i, margin, known ? &manifolds_[old] : nullptr});
     }
   }
   gaps.resize(used);
   impl.workers.forEachRange(misses.size(), kPairsPerTask, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      const auto [i, margin] = misses[k];
-      outcomes[i] = buildPair(impl.rawPairs[i], margin, fresh[slots[i]], gaps[slots[i]]);
+      const auto [i, margin, last] = misses[k];
+      outcomes[i] = buildPair(impl.rawPairs[i], margin, last, fresh[slots[i]], gaps[slots[i]]);
     }
   });
 

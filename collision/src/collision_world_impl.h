@@ -95,10 +95,12 @@ struct CollisionWorld::Impl {
   /// parallel, read in pair order).
   std::vector<detail::PairOutcome> pairOutcomes;
   /// The candidate pairs of the update in progress that the pair cache could not answer, each
-  /// with its margin.
+  /// with its margin and its last manifold.
   struct CacheMiss {
     std::size_t pair;
     double margin;
+    /// The pair's manifold of the last update, if it had one.
+    const Manifold* last;
   };
   std::vector<CacheMiss> cacheMisses;
   /// Per candidate pair of the update in progress: its slot in spareManifolds, or in apartPairs

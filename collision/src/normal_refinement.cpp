@@ -1,5 +1,6 @@
 #include "normal_refinement.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -23,9 +24,17 @@ constexpr int kMaxMoves = 64;
 // The overlap along a direction is the support function of the shapes' Minkowski difference,
 // whose minimum over directions is the penetration depth (or minus the distance).
 Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
-                      const Vec3& start, double& overlap) {
+                      const Vec3& start, double& overlap, const PolishSteps& steps,
+                      const Vec3* otherStart) {
   Vec3 n = start;
   overlap = overlapAlong(a, poseA, b, poseB, n);
+  if (otherStart) {
+    const double other = overlapAlong(a, poseA, b, poseB, *otherStart);
+    if (other < overlap) {
+      overlap = other;
+      n = *otherStart;
+    }
+  }
   // Bounded: each accepted move lowers the overlap, but on a nearly flat stretch (deep overlap of
   // round shapes) it may do so by round-off for a long time.
   int moves = 0;
@@ -33,9 +42,9 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
   // when those change: most iterations of a converged search just halve the step.
   Vec3 u, v;
   tangentBasis(n, u, v);
-  double stepAngle = 0.1;
+  double stepAngle = steps.first;
   double reach = std::tan(stepAngle);
-  for (; stepAngle > 1e-5 && moves < kMaxMoves; ++moves) {
+  for (; stepAngle > kFinestPolishStep && moves < kMaxMoves; ++moves) {
     bool improved = false;
     for (const Vec3& move : {u, Vec3(-u), v, Vec3(-v)}) {
       const Vec3 trial = (n + reach * move).normalized();
@@ -49,6 +58,10 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
     }
     if (improved) {
       tangentBasis(n, u, v);
+      if (steps.growth != 1.0) {
+        stepAngle = std::min(steps.growth * stepAngle, kWidestPolishStep);
+        reach = std::tan(stepAngle);
+      }
     } else {
       stepAngle *= 0.5;
       reach = std::tan(stepAngle);
@@ -58,7 +71,7 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
 }
 
 FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
-                        FclContact contact) {
+                        FclContact contact, const Vec3* hint) {
   // MPR's depth is good to about its tolerance while its direction can be degrees off, so a
   // direction is accepted when it explains the overlap as well as MPR's depth does.
   const double tolerance = 1e-6 + 1e-3 * std::abs(contact.depth);
@@ -89,7 +102,11 @@ FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const
   // says whether it needs that; box and sphere pairs have exact answers from FCL already).
   if (needsNormalPolish(a) || needsNormalPolish(b)) {
     double overlap = 0.0;
-    const Vec3 n = leastOverlapNear(a, poseA, b, poseB, contact.normal, overlap);
+    // The search starts with its finest steps: in a settling pile half of MPR's directions were
+    // already the answer to them, and the search from 0.1 rad paid some sixty evaluations to
+    // settle where it had started. A pair that moved past the cache's tolerance has moved a
+    // little, so its last normal is a start as good or better.
+    const Vec3 n = leastOverlapNear(a, poseA, b, poseB, contact.normal, overlap, kWarmPolish, hint);
     if (overlap <= contact.depth + tolerance) {
       contact.normal = n;
       contact.depth = overlap;
