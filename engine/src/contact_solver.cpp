@@ -144,6 +144,23 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   settings_ = settings;
   gravityNorm_ = settings.gravity.norm();
   passAtPrepare_ = pass_;
+  bodies_ = bodies;
+  movingSlots_.clear();
+  constraints_.clear();
+  pushable_.clear();
+  pointCount_ = 0;
+  anyRestitution_ = false;
+  if (manifolds.empty()) {
+    // Nothing touches: no pass runs, and what else reads the solver (the impulses stored, the
+    // sweep) finds these empty. A lone body's step paid a seventh of its cost here otherwise.
+    points_.clear();
+    levelOrder_.clear();
+    levelEnd_.clear();
+    sweep_.clear();
+    batches_.clear();
+    lanePoints_.clear();
+    return;
+  }
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
   // stays below about 0.9 (measured: a 55-cube pyramid holds at omega h = 0.79 and 0.92 and
   // collapses at 1.05 and 1.18), so the spring may be at most an eighth of the substep rate.
@@ -156,15 +173,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
                    settings.contactDampingRatio, h);
   const double splitContact = splitDepth(contactSoftness_, h);
   const double splitStatic = splitDepth(staticSoftness_, h);
-  bodies_ = bodies;
   push_.assign(bodies.size(), Push{});
   starts_.assign(bodies.size(), Start{});
   motion_.assign(bodies.size(), BodyMotion{});
-  movingSlots_.clear();
-  constraints_.clear();
-  pushable_.clear();
-  pointCount_ = 0;
-  anyRestitution_ = false;
   detail::reserveGrowing(constraints_, manifolds.size());  // a constraint is large: no copies
   // Sized once, before any constraint points into it.
   std::size_t pointRoom = 0;
