@@ -46,10 +46,11 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, const
   apartBy = std::numeric_limits<double>::quiet_NaN();
   const Collider& ca = *pair.colliderA;
   const Collider& cb = *pair.colliderB;
-  Vec3 hint;
-  if (last && last->build.valid) hint = ca.worldPose.orientation * last->build.normalInA;
+  // The normal of the pair's last build, turned with A, as a start for the normal's polish.
+  const bool hinted = last && last->build.valid;
+  const Vec3 hint = hinted ? Vec3(ca.worldPose.orientation * last->build.normalInA) : Vec3::Zero();
   if (!detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape, *cb.fcl, cb.worldPose,
-                              margin, out, &apartBy, last && last->build.valid ? &hint : nullptr)) {
+                              margin, out, &apartBy, hinted ? &hint : nullptr)) {
     return PairOutcome::Apart;
   }
   out.a = pair.a;

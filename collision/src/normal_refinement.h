@@ -25,8 +25,8 @@ inline constexpr double kFinestPolishStep = 1e-5;
 /// From a start that may be degrees off (MPR's direction): wide first steps, never widened.
 inline constexpr PolishSteps kColdPolish{kWidestPolishStep, 1.0};
 /// From a start that is often already the answer: the first round of steps is about the finest,
-/// so a start that is the answer costs four evaluations (in a settling pile, half of MPR's
-/// directions and more of the last builds' normals were), and each move doubles the step, so
+/// so a start that is the answer costs four evaluations (in a settling pile, half of the
+/// searches from MPR's direction ended where they began), and each move doubles the step, so
 /// that an answer further off is still reached in a few moves.
 inline constexpr PolishSteps kWarmPolish{1.25 * kFinestPolishStep, 2.0};
 

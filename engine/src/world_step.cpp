@@ -36,9 +36,10 @@ std::uint64_t ticks() {
 }
 
 // Milliseconds per tick, learnt on each thread from the steady clock. The clock's read costs tens
-// of nanoseconds on a virtual machine, two a step were a twentieth of a lone body's step, so a
-// step reads it only while the rate is being learnt (the first half millisecond or so of steps)
-// and then once in every span of kRefresh ticks, to sharpen the rate over a longer base.
+// of nanoseconds on a virtual machine, and two a step were a tenth of a lone spinning body's
+// step, so a step reads it only while the rate is being learnt (the first half millisecond or so
+// of steps) and then once in every span of kRefresh ticks, to sharpen the rate over a longer
+// base.
 class TickRate {
 public:
   bool learnt() const { return msPerTick_ > 0.0; }
