@@ -1,6 +1,7 @@
 #include "contact_solver.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -217,17 +218,40 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   buildLanes();
 }
 
-// Gauss-Seidel in manifold order, rearranged without changing a bit of its answer: a
-// constraint's level is one more than that of the latest earlier constraint on either of its
-// moving bodies, and the constraints are built level by level, each level in manifold order. Two
-// constraints that share a moving body keep their order, and any others touch disjoint memory,
-// so every pass, forwards or backwards, computes exactly what the manifold order does. What it
-// buys is that the constraints of one level are independent, so they can be solved side by side
-// in SIMD lanes (contact_lanes.h).
+namespace {
+
+// A constraint's sequential level is one more than that of the latest earlier constraint (in
+// manifold order) on either of its moving bodies, so a body's constraints have rising sequential
+// levels: at most kBandDepth of them fall in one band of kBandDepth sequential levels, and the
+// two bodies of a constraint have at most 2 (kBandDepth - 1) others there. Of 2 kBandDepth
+// levels a band holds, one is therefore always free for it.
+constexpr std::uint32_t kBandDepth = 8;
+constexpr std::uint32_t kLevelsPerBand = 2 * kBandDepth;
+constexpr std::uint32_t kBandMask = (std::uint32_t{1} << kLevelsPerBand) - 1;
+static_assert(kLevelsPerBand <= 32, "a body's levels in its band are one 32-bit mask");
+
+}  // namespace
+
+// Levels: groups of constraints that share no moving body, swept one after another, so that a
+// level's constraints can be solved side by side in SIMD lanes (contact_lanes.h), and each pass,
+// forwards or backwards, computes the same bits however its levels are swept. Within a level the
+// order is free; what the levels decide is which constraint sees which one's impulses first.
+//
+// Sequential levels alone keep Gauss-Seidel in manifold order exactly, and leave a chain (a
+// tower, one constraint a level) on one lane. So the sequential levels are taken in bands of
+// kBandDepth, and a constraint with several points takes the lowest level of its band that
+// neither of its bodies holds yet: a band's order is traded for full lanes (a tower of ten
+// cubes red-black, two batches of four), while across bands it is kept, so that a correction
+// still crosses a tall stack in a pass (over the whole pile at once, the 210-cube pyramid's drift
+// doubled). A constraint of one point (a ball's, a rim's, an apex's) keeps its sequential place
+// in its band where it is free: a row of balls hands an impact along itself in one pass only in
+// that order, and out of it a row meeting at 2 m/s with e = 0 gave back 7e-4 J of its springs'
+// energy in one step (docs/solver.md, section 2e).
 void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds) {
   levelOrder_.clear();
   manifoldLevel_.clear();
   nextLevel_.assign(bodies_.size(), 0);
+  heldLevels_.assign(bodies_.size(), HeldLevels{});
   std::uint32_t levels = 0;
   for (std::uint32_t index = 0; index < manifolds.size(); ++index) {
     const collision::Manifold& m = manifolds[index];
@@ -242,11 +266,30 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
     // nothing unsolved.
     if (!(a.isDynamic() && !a.isAsleep()) && !(b.isDynamic() && !b.isAsleep())) continue;
     // Only a dynamic body is written by a pass; static and kinematic ones are read only.
-    std::uint32_t level = 0;
-    if (a.isDynamic()) level = std::max(level, nextLevel_[slotA]);
-    if (b.isDynamic()) level = std::max(level, nextLevel_[slotB]);
-    if (a.isDynamic()) nextLevel_[slotA] = level + 1;
-    if (b.isDynamic()) nextLevel_[slotB] = level + 1;
+    const std::size_t moving[2] = {a.isDynamic() ? slotA : bodies_.size(),
+                                   b.isDynamic() ? slotB : bodies_.size()};
+    std::uint32_t sequential = 0;
+    for (const std::size_t slot : moving)
+      if (slot < bodies_.size()) sequential = std::max(sequential, nextLevel_[slot]);
+    const std::uint32_t band = sequential / kBandDepth;
+    std::uint32_t held = 0;
+    for (const std::size_t slot : moving) {
+      if (slot >= bodies_.size()) continue;
+      nextLevel_[slot] = sequential + 1;
+      if (heldLevels_[slot].band == band) held |= heldLevels_[slot].mask;
+    }
+    const std::uint32_t open = ~held & kBandMask;
+    TUMBLE_ASSERT(open != 0);
+    const std::uint32_t from = m.pointCount == 1 ? sequential % kBandDepth : 0;
+    const std::uint32_t openFrom = open >> from << from;
+    const auto inBand = static_cast<std::uint32_t>(std::countr_zero(openFrom ? openFrom : open));
+    for (const std::size_t slot : moving) {
+      if (slot >= bodies_.size()) continue;
+      HeldLevels& h = heldLevels_[slot];
+      if (h.band != band) h = {band, 0};
+      h.mask |= std::uint32_t{1} << inBand;
+    }
+    const std::uint32_t level = band * kLevelsPerBand + inBand;
     levels = std::max(levels, level + 1);
     levelOrder_.push_back(index);
     manifoldLevel_.push_back(level);

@@ -125,7 +125,8 @@ private:
   void buildConstraint(collision::Manifold& m, double h, const Split& split, Point* points,
                        Constraint& c) const;
   /// Fills levelOrder_ with the indices of the manifolds that need a constraint, in the order
-  /// the constraints are built and swept, and levelEnd_ with where each level ends in it.
+  /// the constraints are built and swept, and levelEnd_ with where each level ends in it (a
+  /// level may be empty). No two constraints of a level share a moving body.
   void orderByLevel(std::span<const collision::Manifold> manifolds);
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
   /// Velocity along `direction` of B relative to A at the row's point, and an impulse along it.
@@ -205,6 +206,11 @@ private:
   std::vector<Point> points_;  // the constraints' points, each constraint's together, in order
   // orderByLevel's result and workspace, kept so that their room is reused from step to step.
   std::vector<std::uint32_t> levelOrder_, levelEnd_, sortedOrder_, manifoldLevel_, nextLevel_;
+  struct HeldLevels {
+    std::uint32_t band = 0;
+    std::uint32_t mask = 0;  // the levels of the band that the body's constraints hold
+  };
+  std::vector<HeldLevels> heldLevels_;  // per body slot
   struct SweepItem {
     std::uint32_t index;  // into batches_ or constraints_
     bool isBatch;

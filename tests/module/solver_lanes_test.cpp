@@ -65,9 +65,11 @@ class ModuleSolverLanes : public ::testing::TestWithParam<const char*> {};
 TEST_P(ModuleSolverLanes, EveryWidthGivesTheScalarPassBits) {
   const Scene scene = loadBuiltinScene(GetParam());
   const std::string name = GetParam();
-  // The tower and the cradle are chains, one constraint a level, so they never form a batch;
-  // they check that the levels alone change nothing. The others fill batches.
-  expectSameBits(scene, scene.bodies.size() > 100 ? 90 : 240, name != "tower" && name != "cradle");
+  // The cradle is a chain of one-point constraints, which keep their sequential levels, one
+  // constraint a level, so it never forms a batch: it checks that the levels alone change
+  // nothing. The tower's four-point constraints share levels within their bands (two batches a
+  // pass), and the others fill batches.
+  expectSameBits(scene, scene.bodies.size() > 100 ? 90 : 240, name != "cradle");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ModuleSolverLanes,
