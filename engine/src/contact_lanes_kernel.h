@@ -236,7 +236,11 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
       const B vn = v.rowVelocity(normal, load<B>(row.crossA, first), load<B>(row.crossB, first));
       const B impulse = -load<B>(batch.centreMass, first) * target.massScale * (vn + target.bias) -
                         target.impulseScale * accumulated;
-      const B share = impulse / B(double(pointCount));
+      // impulse / double(c.pointCount); a halving or quartering is exact, so a multiplication
+      // gives its bits without a division's latency.
+      const B share = pointCount == 2   ? impulse * B(0.5)
+                      : pointCount == 4 ? impulse * B(0.25)
+                                        : impulse / B(double(pointCount));
       Mask pulls = zero != zero;
       for (std::size_t i = 0; i < pointCount; ++i)
         pulls = pulls || (normalImpulse[i] + share < zero);
@@ -282,9 +286,14 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
       const B wanted0 = tangentImpulse0[i] - frictionMass * slip0;
       const B wanted1 = tangentImpulse1[i] - frictionMass * slip1;
       const B lengthSq = wanted0 * wanted0 + wanted1 * wanted1;
-      const B scale =
-          xsimd::select(lengthSq > bound * bound,
-                        xsimd::select(bound > zero, bound / xsimd::sqrt(lengthSq), zero), one);
+      // The root and the division only where a lane slides: a sticking point, the common case,
+      // would otherwise wait on both, and every later row of the batch on it.
+      const Mask slides = lengthSq > bound * bound;
+      B scale = one;
+      if (xsimd::any(slides))
+        scale =
+            xsimd::select(slides, xsimd::select(bound > zero, bound / xsimd::sqrt(lengthSq), zero),
+                          one);
       const B delta0 = scale * wanted0 - tangentImpulse0[i];
       const B delta1 = scale * wanted1 - tangentImpulse1[i];
       tangentImpulse0[i] = tangentImpulse0[i] + delta0;
