@@ -242,11 +242,11 @@ static_assert(kLevelsPerBand <= 32, "a body's levels in its band are one 32-bit 
 // kBandDepth, and a constraint with several points takes the lowest level of its band that
 // neither of its bodies holds yet: a band's order is traded for full lanes (a tower of ten
 // cubes red-black, two batches of four), while across bands it is kept, so that a correction
-// still crosses a tall stack in a pass (over the whole pile at once, the 210-cube pyramid's drift
-// doubled). A constraint of one point (a ball's, a rim's, an apex's) keeps its sequential place
-// in its band where it is free: a row of balls hands an impact along itself in one pass only in
-// that order, and out of it a row meeting at 2 m/s with e = 0 gave back 7e-4 J of its springs'
-// energy in one step (docs/solver.md, section 2e).
+// still crosses a tall stack in a pass (coloured over the whole pile at once, the 210-cube
+// pyramid drifted twice as far). A constraint of one point (a ball's, a rim's, an apex's) keeps its
+// sequential place in its band where it is free: a row of balls hands an impact along itself in one
+// pass only in that order, and out of it a row meeting at 2 m/s with e = 0 gave back 7e-4 J of its
+// springs' energy in one step (docs/solver.md, section 2e).
 void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds) {
   levelOrder_.clear();
   manifoldLevel_.clear();
