@@ -158,12 +158,11 @@ TEST(FreeFlight, TheTutorialSettingsKeepTheChaptersSubsteps) {
 
 // A body in contact turns by the split rotation every substep, mostly by micro-radians, where its
 // sines and cosines come from a series rather than libm. Spun about its intermediate axis alone
-// (the middle turn of the splitting) at 0.2 rad/s, each of its turns has a half angle of 8e-4 rad,
-// near the series' limit, where a wrong term would show most: after 1,200 of them the box must
-// be where the exact rotation puts it.
-// A spin about the intermediate axis alone is a steady turn, which the split takes as two exact
-// half turns a step. The rates put the half angles under the short series' bound (0.2 rad/s),
-// between it and the long series' bound (2 rad/s) and past both, where libm is called (20 rad/s).
+// (the middle turn of the splitting), it turns steadily, by two half turns a step; after 1,200 of
+// them the box must be where the exact rotation puts it. At 0.2 rad/s each turn's half angle is
+// 8e-4 rad, near the short series' bound, where a wrong term would show most; at 2 rad/s it lies
+// between that bound and the long series' (8e-3 rad), and at 20 rad/s past both, where libm is
+// called.
 TEST(FreeFlight, ASplitTurnAboutOneAxisIsTheExactRotation) {
   const Vec3 inertia = solidCuboidMass(1.0, Vec3(0.5, 1.0, 1.5)).principalInertia;
   const double dt = 1.0 / 60.0;
