@@ -46,11 +46,10 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, const
   apartBy = std::numeric_limits<double>::quiet_NaN();
   const Collider& ca = *pair.colliderA;
   const Collider& cb = *pair.colliderB;
-  // The normal of the pair's last build, turned with A, as a start for the normal's polish.
-  const bool hinted = last && last->build.valid;
-  const Vec3 hint = hinted ? Vec3(ca.worldPose.orientation * last->build.normalInA) : Vec3::Zero();
+  // The normal of the pair's last build, in A's frame, as a start for the normal's polish.
+  const Vec3* hintInA = last && last->build.valid ? &last->build.normalInA : nullptr;
   if (!detail::collideChecked(ca.shape, *ca.fcl, ca.worldPose, cb.shape, *cb.fcl, cb.worldPose,
-                              margin, out, &apartBy, hinted ? &hint : nullptr)) {
+                              margin, out, &apartBy, hintInA)) {
     return PairOutcome::Apart;
   }
   out.a = pair.a;

@@ -73,7 +73,7 @@ bool ballPair(double radiusA, const Pose& poseA, double radiusB, const Pose& pos
 
 bool collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA, const Shape& b,
                     const FclShape& fb, const Pose& poseB, double margin, Manifold& m,
-                    double* apartBy, const Vec3* normalHint) {
+                    double* apartBy, const Vec3* normalHintInA) {
   const BoundingVolume ballA = boundingVolume(a);
   const BoundingVolume ballB = boundingVolume(b);
   if (ballA.isBall && ballB.isBall) {
@@ -93,7 +93,7 @@ bool collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA, const
   if (!contact) {
     return false;
   }
-  contact = refineNormal(a, poseA, b, poseB, *contact, normalHint);
+  contact = refineNormal(a, poseA, b, poseB, *contact, normalHintInA);
   std::array<SurfacePair, kMaxManifoldPoints> pairs;
   const std::size_t count = buildContactPoints(a, poseA, b, poseB, *contact, margin, pairs);
   m.normal = contact->normal;

@@ -71,7 +71,7 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
 }
 
 FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
-                        FclContact contact, const Vec3* hint) {
+                        FclContact contact, const Vec3* hintInA) {
   // MPR's depth is good to about its tolerance while its direction can be degrees off, so a
   // direction is accepted when it explains the overlap as well as MPR's depth does.
   const double tolerance = 1e-6 + 1e-3 * std::abs(contact.depth);
@@ -106,7 +106,10 @@ FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const
     // already the answer to them, and the search from 0.1 rad paid some sixty evaluations to
     // settle where it had started. A pair that moved past the cache's tolerance has moved a
     // little, so its last normal is a start as good or better.
-    const Vec3 n = leastOverlapNear(a, poseA, b, poseB, contact.normal, overlap, kWarmPolish, hint);
+    // Turned into the world only here: most pairs are settled by a face direction above.
+    const Vec3 hint = hintInA ? Vec3(poseA.orientation * *hintInA) : Vec3::Zero();
+    const Vec3 n = leastOverlapNear(a, poseA, b, poseB, contact.normal, overlap, kWarmPolish,
+                                    hintInA ? &hint : nullptr);
     if (overlap <= contact.depth + tolerance) {
       contact.normal = n;
       contact.depth = overlap;

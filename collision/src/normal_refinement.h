@@ -41,9 +41,9 @@ Vec3 leastOverlapNear(const Shape& a, const Pose& poseA, const Shape& b, const P
 /// can be degrees off: a cone standing on a box got a normal tilted 10 degrees at 0.1 mm
 /// overlap (and lost its footprint for a step); a box touching a cone's slant one 15 degrees
 /// off. A face direction (box face, cone base) that explains the depth is taken as it is exact;
-/// otherwise, for pairs with a cone, the direction of least overlap near MPR's, or near `hint`
-/// (the pair's normal at its last build, in the world) where that overlaps less.
+/// otherwise, for pairs with a cone, the direction of least overlap near MPR's, or near `hintInA`
+/// (the pair's normal at its last build, in A's frame) where that overlaps less.
 FclContact refineNormal(const Shape& a, const Pose& poseA, const Shape& b, const Pose& poseB,
-                        FclContact contact, const Vec3* hint = nullptr);
+                        FclContact contact, const Vec3* hintInA = nullptr);
 
 }  // namespace tumble::collision::detail

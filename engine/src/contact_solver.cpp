@@ -266,15 +266,16 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
     // nothing unsolved.
     if (!(a.isDynamic() && !a.isAsleep()) && !(b.isDynamic() && !b.isAsleep())) continue;
     // Only a dynamic body is written by a pass; static and kinematic ones are read only.
-    const std::size_t moving[2] = {a.isDynamic() ? slotA : bodies_.size(),
-                                   b.isDynamic() ? slotB : bodies_.size()};
+    std::size_t movingSlots[2];
+    std::size_t movingCount = 0;
+    if (a.isDynamic()) movingSlots[movingCount++] = slotA;
+    if (b.isDynamic()) movingSlots[movingCount++] = slotB;
+    const std::span<const std::size_t> moving(movingSlots, movingCount);
     std::uint32_t sequential = 0;
-    for (const std::size_t slot : moving)
-      if (slot < bodies_.size()) sequential = std::max(sequential, nextLevel_[slot]);
+    for (const std::size_t slot : moving) sequential = std::max(sequential, nextLevel_[slot]);
     const std::uint32_t band = sequential / kBandDepth;
     std::uint32_t held = 0;
     for (const std::size_t slot : moving) {
-      if (slot >= bodies_.size()) continue;
       nextLevel_[slot] = sequential + 1;
       if (heldLevels_[slot].band == band) held |= heldLevels_[slot].mask;
     }
@@ -284,7 +285,6 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
     const std::uint32_t openFrom = open >> from << from;
     const auto inBand = static_cast<std::uint32_t>(std::countr_zero(openFrom ? openFrom : open));
     for (const std::size_t slot : moving) {
-      if (slot >= bodies_.size()) continue;
       HeldLevels& h = heldLevels_[slot];
       if (h.band != band) h = {band, 0};
       h.mask |= std::uint32_t{1} << inBand;
