@@ -177,6 +177,7 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   push_.assign(bodies.size(), Push{});
   starts_.assign(bodies.size(), Start{});
   motion_.assign(bodies.size(), BodyMotion{});
+  moved_ = true;
   detail::reserveGrowing(constraints_, manifolds.size());  // a constraint is large: no copies
   // Sized once, before any constraint points into it.
   std::size_t pointRoom = 0;
@@ -482,6 +483,12 @@ void ImpulseSolver::measureMotion() {
   }
 }
 
+void ImpulseSolver::measureMotionIfMoved() {
+  if (!moved_) return;
+  measureMotion();
+  moved_ = false;
+}
+
 ImpulseSolver::Motion ImpulseSolver::motionSincePrepare(const Constraint& c) const {
   const BodyMotion& a = motion_[c.slotA];
   const BodyMotion& b = motion_[c.slotB];
@@ -521,7 +528,7 @@ void ImpulseSolver::resolveImpacts(double h) {
   // substep is found by the next pass, which carries a Newton's cradle's momentum down the row.
   // A row of n balls needs n passes at most.
   if (!anyRestitution_) return;  // every pass would skip every constraint
-  measureMotion();
+  measureMotionIfMoved();
   const int maxPasses = 2 * static_cast<int>(std::min<std::size_t>(pointCount_, 64)) + 2;
   for (int pass = 0; pass < maxPasses; ++pass) {
     bool anyImpact = false;
@@ -622,7 +629,7 @@ void ImpulseSolver::solve(double h, bool useBias) {
   const bool soft = settings_.contactSolver == tumble::ContactSolver::SoftStep;
   const double inverseH = 1.0 / h;
   ++pass_;
-  measureMotion();
+  measureMotionIfMoved();
   // The orders depend on the pass's place in its step only, so that every step of a resting pile
   // is solved alike and can reach a fixed point. Orders that moved on from step to step kept it
   // cycling between their four slightly different answers, micrometres and millijoules apart, for
@@ -959,7 +966,7 @@ void ImpulseSolver::solvePush(double h, bool firstPass) {
   }
   // The same orders as the velocity pass just made, which has already moved the counter on.
   const std::size_t count = pushable_.size();
-  if (count > 0) measureMotion();
+  if (count > 0) measureMotionIfMoved();
   for (std::size_t n = 0; n < count; ++n) {
     Constraint& c = constraints_[pushable_[(pass_ & 2) ? count - 1 - n : n]];
     const Motion motion = motionSincePrepare(c);
@@ -982,6 +989,7 @@ void ImpulseSolver::solvePush(double h, bool firstPass) {
 }
 
 void ImpulseSolver::applyPush(double h) {
+  moved_ = true;  // the world has just integrated the positions
   if (!anyDeep_) return;
   const double limit = settings_.maxPushVelocity;
   for (std::size_t slot = 0; slot < push_.size(); ++slot) {

@@ -56,7 +56,8 @@ public:
   void solvePush(double h, bool firstPass);
   /// Bounds every body's push velocity by maxPushVelocity (its linear part, and its angular part
   /// at the farthest contact point), then moves the bodies by it over h. Call it after the
-  /// world has integrated positions; the push velocities are then spent.
+  /// world has integrated positions, every substep: the push velocities are then spent, and the
+  /// bodies' motion since prepare is measured again before the next pass reads it.
   void applyPush(double h);
   /// Writes the impulses back into the manifolds, and moves the sweep order on for the next step.
   void storeImpulses();
@@ -163,6 +164,8 @@ private:
   /// Each moving body's shift and turn since prepare, for motionSincePrepare to read: once per
   /// pass, since the bodies move between passes but not within one.
   void measureMotion();
+  /// measureMotion() unless no body has moved since it last ran.
+  void measureMotionIfMoved();
   void solveCentre(Constraint& c, const Motion& motion, double inverseH, bool useBias);
   /// One constraint's part of a pass: the centre row, the normal rows, friction, rolling and
   /// spin.
@@ -237,6 +240,9 @@ private:
   std::vector<std::uint32_t> movingSlots_;  // the slots with a known start, in first-use order
   bool anyRestitution_ = false;             // whether any constraint can bounce
   bool anyDeep_ = false;  // whether this substep's solvePush found a point to push
+  // Whether the bodies may have moved since measureMotion last ran: only the position update
+  // moves them (applyPush follows it), and the passes between two updates read the same motion.
+  bool moved_ = true;
   std::size_t pointCount_ = 0;
   std::uint64_t pass_ = 0;
   std::uint64_t passAtPrepare_ = 0;
