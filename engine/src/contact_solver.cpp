@@ -34,14 +34,22 @@ double mixRestitution(double a, double b) { return std::max(a, b); }
 // The softer surface decides how far the load shifts ahead of the contact.
 double mixRollingResistance(double a, double b) { return std::max(a, b); }
 
+// I_w^-1 x. An isotropic body's world inverse inertia is c 1, whose product is c x: the same
+// value, less the additions of zeros (which can only turn a component of -0 into +0).
+Vec3 turnPerImpulse(const Body& body, const Vec3& x) {
+  if (!body.isDynamic()) return Vec3::Zero();
+  if (body.hasIsotropicInertia()) return body.inverseInertiaBody().x() * x;
+  return body.inverseInertiaWorld() * x;
+}
+
 // The angular parts of a row along `direction` at lever arms `leverA`, `leverB`.
 ImpulseSolver::Row makeRow(const Body& a, const Body& b, const Vec3& leverA, const Vec3& leverB,
                            const Vec3& direction) {
   ImpulseSolver::Row row;
   row.crossA = leverA.cross(direction);
   row.crossB = leverB.cross(direction);
-  row.angularA = a.isDynamic() ? Vec3(a.inverseInertiaWorld() * row.crossA) : Vec3::Zero();
-  row.angularB = b.isDynamic() ? Vec3(b.inverseInertiaWorld() * row.crossB) : Vec3::Zero();
+  row.angularA = turnPerImpulse(a, row.crossA);
+  row.angularB = turnPerImpulse(b, row.crossB);
   return row;
 }
 
