@@ -105,6 +105,43 @@ TEST(Stacking, LightCubeUnderAHeavyOneComesToRestOnceTurned) {
   EXPECT_LT(fastest, 1e-3);
 }
 
+// The sag goes as 1 / omega^2, and the frequency may rise with the substep rate (it is capped at
+// an eighth of it, docs/solver.md section 2b): sixteen substeps at 120 Hz hold every stack to a
+// millimetre, at about 1.7 times the default's cost (docs/benchmarks.md, preset `stiff`).
+WorldSettings stiffContacts() {
+  WorldSettings settings;
+  settings.substeps = 16;
+  settings.contactHertz = 120.0;
+  return settings;
+}
+
+TEST(Stacking, StiffContactsHoldTheTowerOfTenToAMillimetre) {
+  World world(stiffContacts());
+  world.createBody(groundSlab());
+  std::vector<BodyId> ids;
+  for (int i = 0; i < 10; ++i) ids.push_back(world.createBody(cube(Vec3(0.0, 0.5 + i, 0.0))));
+  const double topHeight = world.body(ids.back()).position().y();
+  // 0.82 mm measured, the top's drop; 3.26 mm at the defaults.
+  EXPECT_LT(maxDrift(world, ids, 20.0), 1e-3);
+  EXPECT_LT(topHeight - world.body(ids.back()).position().y(), 1e-3);
+}
+
+TEST(Stacking, StiffContactsHoldTheHeavyCubeOnALightOneToTwoMillimetres) {
+  World world(stiffContacts());
+  world.createBody(groundSlab());
+  world.createBody(cube(Vec3(0.0, 0.5, 0.0), 0.5, 1.0));
+  const BodyId heavy = world.createBody(cube(Vec3(0.0, 1.5, 0.0), 0.5, 100.0));
+  // 1.31 mm measured; 5.23 mm at the defaults.
+  EXPECT_LT(maxDrift(world, {heavy}, 20.0), 2e-3);
+}
+
+TEST(Stacking, StiffContactsHoldThePyramidOfTwoHundredTenCubesToThreeMillimetres) {
+  World world(stiffContacts());
+  const std::vector<BodyId> ids = pyramid(world, 20);
+  // 1.76 mm measured, the largest drift of any cube; 5.11 mm at the defaults.
+  EXPECT_LT(maxDrift(world, ids, 20.0), 3e-3);
+}
+
 TEST(Stacking, ConeOnItsBaseStaysUpright) {
   World world;
   world.createBody(groundSlab());

@@ -338,6 +338,41 @@ class Report:
             rows.append(row)
         self.table(header, rows)
 
+    def write_stiffness(self):
+        """The stacks' sag against the cost of the substeps that stiffen their contacts."""
+        presets = ["default", "stiff12", "stiff", "accurate"]
+        targets = {"tower": 1e-3, "mass_ratio": 2e-3, "pyramid20": 3e-3}
+        rows = []
+        for scene in ("tower", "mass_ratio", "pyramid", "pyramid20"):
+            base = self.one(scene, "tumble", "default", SWEEP_RATE)
+            if base is None:
+                continue
+            row = [scene, fmt(targets[scene]) if scene in targets else "-"]
+            for name in presets:
+                r = self.one(scene, "tumble", name, SWEEP_RATE)
+                if r is None:
+                    row.append("-")
+                elif not r.ok:
+                    row.append(short(r.status))
+                elif not base.ok or base.cost <= 0:
+                    row.append(f"err {fmt(r.error)}, cost n/a")
+                else:
+                    row.append(f"err {fmt(r.error)}, {ratio(r.cost / base.cost)}")
+            rows.append(row)
+        if not rows:
+            return
+        self.out("## Stiffer stacks: error against cost")
+        self.out()
+        self.out("A loaded soft contact settles `W / (m omega^2)` deep, and its frequency is capped "
+                 "at an eighth of the substep rate (docs/solver.md, section 2b), so stiffer stacks "
+                 "take more substeps. Tumble's stacking scenes at dt = 1/60 s: the error (m, the "
+                 "largest drift or sink) and the cost relative to `default`. `stiff12` is 12 "
+                 "substeps at 90 Hz, `stiff` 16 substeps at 120 Hz, `accurate` 16 at 120 Hz with "
+                 "two iterations and two relax passes and the fourth-order integrator. The target "
+                 "column is the sag a stack should stay within.")
+        self.out()
+        self.table(["scene", "target (m)"] + [f"`{p}`" for p in presets], rows)
+
     def write_threads(self):
         rows = []
         for scene in self.scenes:
@@ -491,6 +526,7 @@ class Report:
         self.write_summary()
         self.write_targets()
         self.write_needs()
+        self.write_stiffness()
         self.write_stages()
         self.write_threads()
         self.out("## Scenes")

@@ -15,7 +15,8 @@ struct TumblePreset {
 constexpr std::size_t kLargeScene = 100;
 bool inLargeSceneSweep(const std::string& name) {
   return name == "default" || name == "accurate" || name == "threads2" || name == "substeps2" ||
-         name == "substeps4" || name == "sequential_impulse" || name == "symplectic4";
+         name == "substeps4" || name == "stiff" || name == "sequential_impulse" ||
+         name == "symplectic4";
 }
 
 // The peers step on one thread, so every preset does too unless its name says otherwise.
@@ -38,6 +39,16 @@ tumble::WorldSettings accurate() {
   s.iterations = 2;
   s.relaxIterations = 2;
   s.angularIntegrator = tumble::AngularIntegrator::Symplectic4;
+  return s;
+}
+
+// Stiffer contacts bought with substeps alone: a loaded contact settles W / (m omega^2) deep, and
+// the frequency may rise with the substep rate (its cap is an eighth of it).
+template <int N>
+tumble::WorldSettings stiff() {
+  tumble::WorldSettings s = defaults();
+  s.substeps = N;
+  s.contactHertz = 7.5 * N;  // the cap at N substeps of 1/60 s
   return s;
 }
 
@@ -90,6 +101,8 @@ const std::vector<TumblePreset>& table() {
       {{"substeps2", "default with 2 substeps (contacts capped at 15 Hz)"}, false, substeps<2>},
       {{"substeps4", "default with 4 substeps (contacts capped at 30 Hz)"}, false, substeps<4>},
       {{"substeps16", "default with 16 substeps"}, false, substeps<16>},
+      {{"stiff12", "default with 12 substeps and 90 Hz contacts"}, true, stiff<12>},
+      {{"stiff", "default with 16 substeps and 120 Hz contacts"}, true, stiff<16>},
       {{"sleeping_on", "default with island sleeping on"}, false, sleepingOn},
       {{"iterations4", "default with 4 velocity iterations per substep"}, true, iterations4},
       {{"sequential_impulse", "sequential impulse, 1 substep, 10 iterations, Baumgarte 0.2"},
