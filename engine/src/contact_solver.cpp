@@ -258,7 +258,6 @@ static_assert(kLevelsPerBand <= 32, "a body's levels in its band are one 32-bit 
 // springs' energy in one step (docs/solver.md, section 2e).
 void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds) {
   levelOrder_.clear();
-  levelEntries_.clear();
   manifoldLevel_.clear();
   nextLevel_.assign(bodies_.size(), 0);
   heldLevels_.assign(bodies_.size(), HeldLevels{});
@@ -303,19 +302,7 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
     levels = std::max(levels, level + 1);
     levelOrder_.push_back(index);
     manifoldLevel_.push_back(level);
-    // The lanes take a constraint of several points without rolling resistance or spinning
-    // friction (buildLanes).
-    const bool batchable =
-        m.pointCount > 1 &&
-        !(mixRollingResistance(a.rollingResistance(), b.rollingResistance()) > 0.0) &&
-        !(mixRollingResistance(a.spinningFriction(), b.spinningFriction()) > 0.0);
-    LevelEntry& entry = levelEntries_.emplace_back();
-    entry.movingCount = static_cast<std::uint32_t>(movingCount);
-    for (std::size_t i = 0; i < movingCount; ++i)
-      entry.moving[i] = static_cast<std::uint32_t>(movingSlots[i]);
-    entry.batchPoints = batchable ? static_cast<std::uint32_t>(m.pointCount) : 0;
   }
-  fillLoneBatches(levels);
   // A counting sort, stable, so each level keeps the manifold order; levelEnd_[l] is where
   // level l ends in the sorted order.
   levelEnd_.assign(levels, 0);
@@ -329,81 +316,6 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
   for (std::uint32_t level = 0; level < levels; ++level)
     levelEnd_[level] = level + 1 < levels ? levelEnd_[level + 1] : end;
   levelOrder_.swap(sortedOrder_);
-}
-
-// A level's constraints of one point count go in batches of kLanes, and one left over is swept on
-// its own, at about twice the cost per constraint of a batch's lane (the 55-cube pyramid had 13
-// of its 105 constraints so). The greedy levels fill a band's first levels and leave its last with
-// one or two, so such a constraint moves to another level of its band that has a batch with room
-// and holds neither of its bodies: the band's order is traded once more, for fewer lone
-// constraints. Constraints of one point keep their sequential places (orderByLevel).
-void ImpulseSolver::fillLoneBatches(std::uint32_t levels) {
-  constexpr std::size_t kCounts = collision::kMaxManifoldPoints + 1;
-  groupCount_.assign(std::size_t{levels} * kCounts, 0);
-  groupLast_.assign(std::size_t{levels} * kCounts, 0);
-  bool anyLone = false;
-  for (std::uint32_t k = 0; k < levelOrder_.size(); ++k) {
-    const std::uint32_t points = levelEntries_[k].batchPoints;
-    if (points == 0) continue;
-    const std::size_t group = manifoldLevel_[k] * kCounts + points;
-    ++groupCount_[group];
-    groupLast_[group] = k;
-  }
-  for (const std::uint32_t count : groupCount_) anyLone = anyLone || count % kLanes == 1;
-  if (!anyLone) return;
-  // Each moving body's levels, as lists by slot.
-  heldFirst_.assign(bodies_.size() + 1, 0);
-  for (const LevelEntry& entry : levelEntries_) {
-    for (std::uint32_t i = 0; i < entry.movingCount; ++i) ++heldFirst_[entry.moving[i] + 1];
-  }
-  for (std::size_t slot = 0; slot < bodies_.size(); ++slot)
-    heldFirst_[slot + 1] += heldFirst_[slot];
-  heldBy_.resize(heldFirst_.back());
-  {
-    std::vector<std::uint32_t>& next = sortedOrder_;  // free until the counting sort
-    next.assign(heldFirst_.begin(), heldFirst_.end() - 1);
-    for (std::uint32_t k = 0; k < levelOrder_.size(); ++k) {
-      const LevelEntry& entry = levelEntries_[k];
-      for (std::uint32_t i = 0; i < entry.movingCount; ++i)
-        heldBy_[next[entry.moving[i]]++] = manifoldLevel_[k];
-    }
-  }
-  const auto holds = [&](std::size_t slot, std::uint32_t level) {
-    return std::find(heldBy_.begin() + heldFirst_[slot], heldBy_.begin() + heldFirst_[slot + 1],
-                     level) != heldBy_.begin() + heldFirst_[slot + 1];
-  };
-  for (std::uint32_t level = 0; level < levels; ++level) {
-    for (std::size_t points = 2; points < kCounts; ++points) {
-      const std::size_t group = level * kCounts + points;
-      if (groupCount_[group] % kLanes != 1) continue;
-      const std::uint32_t k = groupLast_[group];
-      const std::uint32_t* slots = levelEntries_[k].moving;
-      const std::uint32_t count = levelEntries_[k].movingCount;
-      // Where the batch with room is fullest, so that one move can leave no lone constraint
-      // behind in either level.
-      const std::uint32_t bandStart = level / kLevelsPerBand * kLevelsPerBand;
-      std::uint32_t best = level;
-      std::uint32_t bestRoom = kLanes;
-      for (std::uint32_t other = bandStart; other < std::min(bandStart + kLevelsPerBand, levels);
-           ++other) {
-        const std::uint32_t filled = groupCount_[other * kCounts + points] % kLanes;
-        if (other == level || filled == 0 || kLanes - filled >= bestRoom) continue;
-        bool free = true;
-        for (std::uint32_t i = 0; i < count; ++i) free = free && !holds(slots[i], other);
-        if (!free) continue;
-        best = other;
-        bestRoom = kLanes - filled;
-      }
-      if (best == level) continue;
-      for (std::uint32_t i = 0; i < count; ++i) {
-        *std::find(heldBy_.begin() + heldFirst_[slots[i]],
-                   heldBy_.begin() + heldFirst_[slots[i] + 1], level) = best;
-      }
-      manifoldLevel_[k] = best;
-      --groupCount_[group];
-      ++groupCount_[best * kCounts + points];
-    }
-  }
 }
 
 void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Split& split,

@@ -129,9 +129,6 @@ private:
   /// the constraints are built and swept, and levelEnd_ with where each level ends in it (a
   /// level may be empty). No two constraints of a level share a moving body.
   void orderByLevel(std::span<const collision::Manifold> manifolds);
-  /// Moves a constraint of several points that would be alone in its batch to another level of
-  /// its band where a batch has room and neither of its bodies is held (orderByLevel's levels).
-  void fillLoneBatches(std::uint32_t levels);
   void applyImpulse(Constraint& c, const Point& p, const Vec3& impulse);
   /// Velocity along `direction` of B relative to A at the row's point, and an impulse along it.
   static double rowVelocity(const Constraint& c, const Vec3& direction, const Row& row);
@@ -217,16 +214,6 @@ private:
     std::uint32_t mask = 0;  // the levels of the band that the body's constraints hold
   };
   std::vector<HeldLevels> heldLevels_;  // per body slot
-  // What fillLoneBatches needs of each entry of levelOrder_, noted as orderByLevel meets it.
-  struct LevelEntry {
-    std::uint32_t moving[2];  // the slots of its dynamic bodies
-    std::uint32_t movingCount;
-    std::uint32_t batchPoints;  // its point count where the lanes may batch it, else 0
-  };
-  std::vector<LevelEntry> levelEntries_;
-  // fillLoneBatches' workspace: each moving body's levels (by slot, levels held in turn) and the
-  // batchable constraints' count and last entry per level and point count.
-  std::vector<std::uint32_t> heldFirst_, heldBy_, groupCount_, groupLast_;
   struct SweepItem {
     std::uint32_t index;  // into batches_ or constraints_
     bool isBatch;
