@@ -137,7 +137,63 @@ template <int Axis>
   q[k] = hc * qk - hs * qj;
 }
 
-void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
+// One symmetric splitting step A(h/2) B(h/2) C(h) B(h/2) A(h/2) of the flows H_i = L_i^2 / (2 I_i):
+// each the exact turn of the body about its axis i at L_i / I_i, with the body-frame momentum
+// turned the opposite way, so world L is untouched. The axes are template arguments, so that the
+// five turns keep quaternion and momentum in registers.
+template <int A, int B, int C>
+void strangStep(double* q, double* momentum, const Vec3& principalInertia, double h) {
+  turnAbout<A>(q, momentum, 1.0 / principalInertia[A], 0.5 * h);
+  turnAbout<B>(q, momentum, 1.0 / principalInertia[B], 0.5 * h);
+  turnAbout<C>(q, momentum, 1.0 / principalInertia[C], h);
+  turnAbout<B>(q, momentum, 1.0 / principalInertia[B], 0.5 * h);
+  turnAbout<A>(q, momentum, 1.0 / principalInertia[A], 0.5 * h);
+}
+
+// The steps of `weights` (each times h), with the axis order dispatched once for all of them.
+template <std::size_t N>
+void strangSteps(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia, double h,
+                 const SplittingAxes& axes, const std::array<double, N>& weights) {
+  double q[4], momentum[3];
+  std::copy_n(orientation.coeffs().data(), 4, q);
+  std::copy_n(bodyMomentum.data(), 3, momentum);
+  const auto run = [&]<int A, int B, int C>() {
+    for (const double weight : weights)
+      strangStep<A, B, C>(q, momentum, principalInertia, weight * h);
+  };
+  switch (9 * axes[0] + 3 * axes[1] + axes[2]) {
+    case 5: run.template operator()<0, 1, 2>(); break;
+    case 7: run.template operator()<0, 2, 1>(); break;
+    case 11: run.template operator()<1, 0, 2>(); break;
+    case 15: run.template operator()<1, 2, 0>(); break;
+    case 19: run.template operator()<2, 0, 1>(); break;
+    default: run.template operator()<2, 1, 0>(); break;
+  }
+  std::copy_n(q, 4, orientation.coeffs().data());
+  std::copy_n(momentum, 3, bodyMomentum.data());
+}
+
+// The turn about L by |L| t / I: the flow of |L|^2 / (2 I), under which the body-frame momentum
+// stands still. It commutes with every other part of the motion.
+void turnAboutMomentum(Quat& orientation, const Vec3& bodyMomentum, double inertia, double t) {
+  const double momentum = bodyMomentum.norm();
+  if (!(momentum > 0.0)) return;
+  // A resting body's turn is micro-radians: its sine and cosine come from the series.
+  const SineCosine half = sineCosine(0.5 * t * momentum / inertia);
+  const Vec3 axis = (half.sine / momentum) * bodyMomentum;
+  orientation = orientation * Quat(half.cosine, axis.x(), axis.y(), axis.z());
+}
+
+// The axis whose moment differs from the other two, equal, ones; -1 unless exactly two are equal.
+int symmetryAxis(const Vec3& principalInertia) {
+  const double x = principalInertia.x(), y = principalInertia.y(), z = principalInertia.z();
+  if (x == y && y != z) return 2;
+  if (x == z && x != y) return 1;
+  if (y == z && x != y) return 0;
+  return -1;
+}
+
+void turnAboutAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, int axis, double t) {
   double* q = orientation.coeffs().data();
   double* momentum = bodyMomentum.data();
   switch (axis) {
@@ -147,20 +203,16 @@ void turnAboutBodyAxis(Quat& orientation, Vec3& bodyMomentum, double axisRate, i
   }
 }
 
-// The exact flow of H_i = L_i^2 / (2 I_i): the body turns about its own axis i at the constant
-// rate L_i / I_i, and the body-frame momentum turns the opposite way, so world L is untouched.
-void rotateAboutPrincipalAxis(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
-                              int axis, double t) {
-  turnAboutBodyAxis(orientation, bodyMomentum, 1.0 / principalInertia[axis], axis, t);
-}
-
-void strangStep(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia, double h,
-                const SplittingAxes& axes) {
-  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[0], 0.5 * h);
-  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[1], 0.5 * h);
-  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[2], h);
-  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[1], 0.5 * h);
-  rotateAboutPrincipalAxis(orientation, bodyMomentum, principalInertia, axes[0], 0.5 * h);
+// A body with two equal moments I and a third I_s about axis s: H = |L|^2 / (2 I) +
+// (1/I_s - 1/I) L_s^2 / 2, two flows that commute (|L| is kept by both, L_s by both), so their
+// product is the exact torque-free motion: a turn about the axis of symmetry and one about L.
+void symmetricFreeRotation(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalInertia,
+                           int axis, double h) {
+  const double pair = principalInertia[(axis + 1) % 3];
+  const double own = principalInertia[axis];
+  // 1/I_s - 1/I, written so that nearly equal moments do not cancel.
+  turnAboutAxis(orientation, bodyMomentum, (pair - own) / (own * pair), axis, h);
+  turnAboutMomentum(orientation, bodyMomentum, pair, h);
 }
 
 }  // namespace
@@ -168,16 +220,19 @@ void strangStep(Quat& orientation, Vec3& bodyMomentum, const Vec3& principalIner
 void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h,
                        int order, const SplittingAxes& axes) {
   Vec3 bodyMomentum = principalInertia.cwiseProduct(orientation.conjugate() * omega);
-  if (order == 4) {
+  if (const int axis = symmetryAxis(principalInertia); axis >= 0) {
+    // A cone or a square-ended box: the splitting's error is the commutator of its parts, and
+    // this body's two parts commute, so two turns give the exact motion at any order asked.
+    symmetricFreeRotation(orientation, bodyMomentum, principalInertia, axis, h);
+  } else if (order == 4) {
     // Yoshida's triple jump: weights w1, w0, w1 with 2 w1 + w0 = 1 cancel the third-order error.
     const double cubeRootTwo = std::cbrt(2.0);
     const double outer = 1.0 / (2.0 - cubeRootTwo);
     const double inner = 1.0 - 2.0 * outer;
-    strangStep(orientation, bodyMomentum, principalInertia, outer * h, axes);
-    strangStep(orientation, bodyMomentum, principalInertia, inner * h, axes);
-    strangStep(orientation, bodyMomentum, principalInertia, outer * h, axes);
+    strangSteps(orientation, bodyMomentum, principalInertia, h, axes,
+                std::array<double, 3>{outer, inner, outer});
   } else {
-    strangStep(orientation, bodyMomentum, principalInertia, h, axes);
+    strangSteps(orientation, bodyMomentum, principalInertia, h, axes, std::array<double, 1>{1.0});
   }
   orientation.normalize();
   omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);
@@ -251,21 +306,22 @@ void integrateFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principal
       (reference - principalInertia[smallest]) / (principalInertia[smallest] * reference);
   const double innerRate =
       (reference - principalInertia[largest]) / (principalInertia[largest] * reference);
-  switch (3 * smallest + largest) {
-    case 1: composeRemainder<0, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
-    case 2: composeRemainder<0, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
-    case 3: composeRemainder<1, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
-    case 5: composeRemainder<1, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
-    case 6: composeRemainder<2, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
-    default: composeRemainder<2, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+  if (outerRate == 0.0 || innerRate == 0.0) {
+    // Two moments are equal, and the remainder is one axis term, which the composition would
+    // only carry through its 31 turns in pieces summing to the whole.
+    turnAboutAxis(orientation, bodyMomentum, outerRate == 0.0 ? innerRate : outerRate,
+                  outerRate == 0.0 ? largest : smallest, h);
+  } else {
+    switch (3 * smallest + largest) {
+      case 1: composeRemainder<0, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+      case 2: composeRemainder<0, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+      case 3: composeRemainder<1, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+      case 5: composeRemainder<1, 2>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+      case 6: composeRemainder<2, 0>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+      default: composeRemainder<2, 1>(orientation, bodyMomentum, outerRate, innerRate, h); break;
+    }
   }
-
-  const double momentum = bodyMomentum.norm();
-  if (momentum > 0.0) {
-    const double half = 0.5 * h * momentum / reference;
-    const Vec3 axis = (std::sin(half) / momentum) * bodyMomentum;
-    orientation = orientation * Quat(std::cos(half), axis.x(), axis.y(), axis.z());
-  }
+  turnAboutMomentum(orientation, bodyMomentum, reference, h);
   orientation.normalize();
   omega = orientation * bodyMomentum.cwiseQuotient(principalInertia);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "free_rotation_reference.h"
 #include "support/bodies.h"
 #include "tumble/integrators.h"
 #include "tumble/mass_properties.h"
@@ -178,6 +179,47 @@ TEST(FreeFlight, ASplitTurnAboutOneAxisIsTheExactRotation) {
               1e-13)
         << "rate " << rate;
     EXPECT_LT((omega - Vec3(0.0, rate, 0.0)).norm(), 1e-15 * rate) << "rate " << rate;
+  }
+}
+
+// A cone, or a box with a square cross-section, has two equal moments: its two parts of the
+// splitting commute, so the split step is the exact motion, with no error to grow with the step.
+// Against RK4 at 1e-4 s (error below 1e-12), one substep of 1/480 s, a step of 1/60 s and one of
+// a tenth of a second all land on it after a second, spun off every axis at 4 rad/s: measured
+// within 3.2e-13, where the split into three axis turns missed by 5e-10 to 6e-4. So does the
+// free-flight method, whose composition such a body skips.
+TEST(FreeFlight, ABodyWithTwoEqualMomentsTurnsExactlyAtAnyStep) {
+  const Vec3 cone = solidConeMass(2.0, 0.5, 2.0).principalInertia;
+  const Vec3 squareBox = solidCuboidMass(1.0, Vec3(0.5, 1.5, 0.5)).principalInertia;
+  ASSERT_EQ(cone.x(), cone.z());
+  ASSERT_EQ(squareBox.x(), squareBox.z());
+  const Vec3 spin(1.0, 4.0, -2.0);
+  const Quat start(Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, 3.0).normalized()));
+  for (const Vec3& inertia : {cone, squareBox}) {
+    catalog::RotationState reference{start, start.conjugate() * spin};
+    for (int i = 0; i < 10000; ++i) reference = catalog::rk4Step(reference, inertia, 1e-4);
+    const Vec3 referenceOmega = reference.orientation * reference.bodyOmega;
+    for (const int steps : {480, 60, 10}) {
+      for (const int order : {2, 4}) {
+        Quat q = start;
+        Vec3 omega = spin;
+        const SplittingAxes axes = defaultSplittingAxes(inertia, order);
+        for (int i = 0; i < steps; ++i)
+          splitFreeRotation(q, omega, inertia, 1.0 / steps, order, axes);
+        const double turned = std::min((q.coeffs() - reference.orientation.coeffs()).norm(),
+                                       (q.coeffs() + reference.orientation.coeffs()).norm());
+        EXPECT_LT(turned, 1e-11) << steps << " steps, order " << order;
+        EXPECT_LT((omega - referenceOmega).norm(), 1e-10) << steps << " steps, order " << order;
+      }
+      Quat q = start;
+      Vec3 omega = spin;
+      for (int i = 0; i < steps; ++i) integrateFreeRotation(q, omega, inertia, 1.0 / steps);
+      EXPECT_LT(std::min((q.coeffs() - reference.orientation.coeffs()).norm(),
+                         (q.coeffs() + reference.orientation.coeffs()).norm()),
+                1e-11)
+          << steps << " free-flight steps";
+      EXPECT_LT((omega - referenceOmega).norm(), 1e-10) << steps << " free-flight steps";
+    }
   }
 }
 

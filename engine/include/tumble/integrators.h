@@ -20,8 +20,9 @@ enum class AngularIntegrator {
   /// slightly dissipative; keeps |L| only approximately.
   ImplicitGyroscopic,
   /// Free rotation split into exact rotations about the principal axes (Strang, second order):
-  /// world angular momentum kept to round-off, energy bounded. Bodies in contact take it every
-  /// substep; a body that touches nothing moves once per step with `integrateFreeRotation`.
+  /// world angular momentum kept to round-off, energy bounded; a body with two equal moments
+  /// moves exactly. Bodies in contact take it every substep; a body that touches nothing moves
+  /// once per step with `integrateFreeRotation`.
   Symplectic2,
   /// Yoshida's fourth-order composition of three Symplectic2 steps for bodies in contact; a body
   /// that touches nothing moves once per step with `integrateFreeRotation`, as under Symplectic2.
@@ -55,7 +56,8 @@ Vec3 implicitGyroscopicStep(const Quat& orientation, const Vec3& principalInerti
                             const Vec3& omega, double h);
 
 /// Advances a torque-free rigid body by `h`: orientation and world angular velocity together.
-/// `order` is 2 or 4.
+/// `order` is 2 or 4. A body with exactly two equal moments moves by its exact motion, whatever
+/// `order` and `axes` say.
 void splitFreeRotation(Quat& orientation, Vec3& omega, const Vec3& principalInertia, double h,
                        int order, const SplittingAxes& axes);
 
