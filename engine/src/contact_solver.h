@@ -161,8 +161,8 @@ private:
     double normalShift;  // m, (shiftB - shiftA) along the constraint's normal
   };
   Motion motionSincePrepare(const Constraint& c) const;
-  /// Each moving body's shift and turn since prepare, for motionSincePrepare to read: once per
-  /// pass, since the bodies move between passes but not within one.
+  /// Each moving body's shift and turn since prepare, for motionSincePrepare to read: the bodies
+  /// move between passes but not within one.
   void measureMotion();
   /// measureMotion() unless no body has moved since it last ran.
   void measureMotionIfMoved();

@@ -195,6 +195,9 @@ TEST(FreeFlight, ABodyWithTwoEqualMomentsTurnsExactlyAtAnyStep) {
   ASSERT_EQ(squareBox.x(), squareBox.z());
   const Vec3 spin(1.0, 4.0, -2.0);
   const Quat start(Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, 3.0).normalized()));
+  const auto apart = [](const Quat& a, const Quat& b) {  // q and -q are the same turn
+    return std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm());
+  };
   for (const Vec3& inertia : {cone, squareBox}) {
     catalog::RotationState reference{start, start.conjugate() * spin};
     for (int i = 0; i < 10000; ++i) reference = catalog::rk4Step(reference, inertia, 1e-4);
@@ -206,18 +209,13 @@ TEST(FreeFlight, ABodyWithTwoEqualMomentsTurnsExactlyAtAnyStep) {
         const SplittingAxes axes = defaultSplittingAxes(inertia, order);
         for (int i = 0; i < steps; ++i)
           splitFreeRotation(q, omega, inertia, 1.0 / steps, order, axes);
-        const double turned = std::min((q.coeffs() - reference.orientation.coeffs()).norm(),
-                                       (q.coeffs() + reference.orientation.coeffs()).norm());
-        EXPECT_LT(turned, 1e-11) << steps << " steps, order " << order;
+        EXPECT_LT(apart(q, reference.orientation), 1e-11) << steps << " steps, order " << order;
         EXPECT_LT((omega - referenceOmega).norm(), 1e-10) << steps << " steps, order " << order;
       }
       Quat q = start;
       Vec3 omega = spin;
       for (int i = 0; i < steps; ++i) integrateFreeRotation(q, omega, inertia, 1.0 / steps);
-      EXPECT_LT(std::min((q.coeffs() - reference.orientation.coeffs()).norm(),
-                         (q.coeffs() + reference.orientation.coeffs()).norm()),
-                1e-11)
-          << steps << " free-flight steps";
+      EXPECT_LT(apart(q, reference.orientation), 1e-11) << steps << " free-flight steps";
       EXPECT_LT((omega - referenceOmega).norm(), 1e-10) << steps << " free-flight steps";
     }
   }
