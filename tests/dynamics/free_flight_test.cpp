@@ -186,7 +186,7 @@ TEST(FreeFlight, ASplitTurnAboutOneAxisIsTheExactRotation) {
 // splitting commute, so the split step is the exact motion, with no error to grow with the step.
 // Against RK4 at 1e-4 s (error below 1e-12), one substep of 1/480 s, a step of 1/60 s and one of
 // a tenth of a second all land on it after a second, spun off every axis at 4 rad/s: measured
-// within 3.2e-13, where the split into three axis turns missed by 5e-10 to 6e-4. So does the
+// within 3.2e-13, where the split into three axis turns missed by 8e-11 to 8e-3. So does the
 // free-flight method, whose composition such a body skips.
 TEST(FreeFlight, ABodyWithTwoEqualMomentsTurnsExactlyAtAnyStep) {
   const Vec3 cone = solidConeMass(2.0, 0.5, 2.0).principalInertia;
