@@ -75,6 +75,8 @@ void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
     detail::requireNonNegative(p.normalImpulse, at + ".normal_impulse");
     detail::requireFinite(p.tangentImpulse[0], at + ".tangent_impulse[0]");
     detail::requireFinite(p.tangentImpulse[1], at + ".tangent_impulse[1]");
+    detail::requireFinite(p.drift[0], at + ".drift[0]");
+    detail::requireFinite(p.drift[1], at + ".drift[1]");
     for (std::size_t j = 0; j < i; ++j) {
       if (m.points[j].id == p.id) {
         tumble::detail::throwField(at + ".id", p.id, "is used twice in one manifold");

@@ -55,6 +55,8 @@ void matchManifold(const Manifold& previous, Manifold& fresh, const CollisionSet
     const Vec3 friction =
         from.tangentImpulse[0] * previous.tangent1 + from.tangentImpulse[1] * previous.tangent2;
     to.tangentImpulse = {friction.dot(fresh.tangent1), friction.dot(fresh.tangent2)};
+    const Vec3 drift = from.drift[0] * previous.tangent1 + from.drift[1] * previous.tangent2;
+    to.drift = {drift.dot(fresh.tangent1), drift.dot(fresh.tangent2)};
   }
   for (std::size_t i = 0; i < fresh.pointCount; ++i) {
     if (!freshTaken[i]) {
@@ -63,6 +65,7 @@ void matchManifold(const Manifold& previous, Manifold& fresh, const CollisionSet
       p.age = 0;
       p.normalImpulse = 0.0;
       p.tangentImpulse = {0.0, 0.0};
+      p.drift = {0.0, 0.0};
     }
   }
 }

@@ -133,6 +133,8 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     const Vec3 friction =
         p.tangentImpulse[0] * cached.tangent1 + p.tangentImpulse[1] * cached.tangent2;
     q.tangentImpulse = {friction.dot(out.tangent1), friction.dot(out.tangent2)};
+    const Vec3 drift = p.drift[0] * cached.tangent1 + p.drift[1] * cached.tangent2;
+    q.drift = {drift.dot(out.tangent1), drift.dot(out.tangent2)};
   }
   return out.pointCount > 0;
 }

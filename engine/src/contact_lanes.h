@@ -35,6 +35,7 @@ struct LanePoint {
   // Accumulated over the step: for the constraints in batches these are the solver's own, and
   // the constraints' points do not hold them.
   LaneScalar normalImpulse, tangentImpulse0, tangentImpulse1;
+  LaneScalar anchorSpeed0, anchorSpeed1;  // ImpulseSolver::Point::anchorSpeed
 };
 struct LaneBatch {
   LaneVec normal, tangent0, tangent1;

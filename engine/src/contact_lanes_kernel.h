@@ -283,8 +283,13 @@ void solveBatch(const LaneBatch& batch, LanePoint* points, const LanePass& pass)
       const B slip1 = dot(tangent1, linear) + dot(load<B>(secondRow.crossB, first), v.angularB) -
                       dot(load<B>(secondRow.crossA, first), v.angularA);
       const B frictionMass = load<B>(p.frictionMass, first);
-      const B wanted0 = tangentImpulse0[i] - frictionMass * slip0;
-      const B wanted1 = tangentImpulse1[i] - frictionMass * slip1;
+      B speed0 = slip0, speed1 = slip1;
+      if (pass.useBias) {  // anchored: the soft step's biased pass
+        speed0 = slip0 + load<B>(p.anchorSpeed0, first);
+        speed1 = slip1 + load<B>(p.anchorSpeed1, first);
+      }
+      const B wanted0 = tangentImpulse0[i] - frictionMass * speed0;
+      const B wanted1 = tangentImpulse1[i] - frictionMass * speed1;
       const B lengthSq = wanted0 * wanted0 + wanted1 * wanted1;
       // The root and the division only where a lane slides: a sticking point, the common case,
       // would otherwise wait on both, and every later row of the batch on it.

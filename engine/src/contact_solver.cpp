@@ -21,6 +21,13 @@ constexpr double kMaxHertzPerSubstepRate = 0.125;
 // stiffened too: at 2 and 2.25 the 55-cube pyramid stands within 1.5 mm; at 2.5 a cube of it
 // moves 8 mm, at 3 the 100 kg cube walks 56 mm off a 1 kg one, at 4 the pyramid moves 35 mm).
 constexpr double kMaxLoadStiffening = 2.0;
+// A point whose friction impulse is below this share of its bound holds (it sticks); at the
+// bound it slides, to rounding.
+constexpr double kHeldShare = 1.0 - 1e-6;
+// A sticking point's drift is pulled back at this share of its contact's bias rate. At the whole
+// rate a light cube under a heavy one, set turning, kept rocking at 0.15 rad/s; at a half it
+// comes to rest as before (docs/solver.md, section 2d).
+constexpr double kAnchorShare = 0.5;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
 constexpr double kShallowPushShare = 0.125;
@@ -368,6 +375,11 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     p.softness = springFor(p.normalMass, p.normalImpulse);
     p.tangentImpulse[0] = cp.tangentImpulse[0];
     p.tangentImpulse[1] = cp.tangentImpulse[1];
+    for (int t = 0; t < 2; ++t) {
+      p.drift[t] = cp.drift[t];
+      // Pulled back at a share of the contact's bias rate, as an overlap is pushed out.
+      p.anchorSpeed[t] = softStep ? kAnchorShare * p.softness.biasRate * cp.drift[t] : 0.0;
+    }
     p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
     // Only the sequential impulse variant reads it: the soft step resolves impacts itself.
     p.approachSpeed =
@@ -690,7 +702,7 @@ void ImpulseSolver::solveConstraint(Constraint& c, double inverseH, bool useBias
     applyRowImpulse(c, c.normal, p.rows[0], impulse);
   }
   // Friction after the normal rows, so that its bound uses this pass's normal impulses.
-  for (std::size_t i = 0; i < c.pointCount; ++i) solveFriction(c, c.points[i]);
+  for (std::size_t i = 0; i < c.pointCount; ++i) solveFriction(c, c.points[i], soft && useBias);
   solveRollingAndSpin(c);
 }
 
@@ -815,6 +827,8 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
       to.biasRate.lane[lane] = p.softness.biasRate;
       to.massScale.lane[lane] = p.softness.massScale;
       to.impulseScale.lane[lane] = p.softness.impulseScale;
+      to.anchorSpeed0.lane[lane] = p.anchorSpeed[0];
+      to.anchorSpeed1.lane[lane] = p.anchorSpeed[1];
       to.normalImpulse.lane[lane] = p.normalImpulse;
       to.tangentImpulse0.lane[lane] = p.tangentImpulse[0];
       to.tangentImpulse1.lane[lane] = p.tangentImpulse[1];
@@ -836,7 +850,13 @@ ImpulseSolver::Accumulated ImpulseSolver::accumulated(const Constraint& c, std::
   return {p.normalImpulse, p.tangentImpulse[0], p.tangentImpulse[1]};
 }
 
-void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
+double ImpulseSolver::currentDrift(const Constraint& c, const Point& p, const Motion& m, int t) {
+  const Row& row = p.rows[1 + t];
+  return p.drift[t] + c.tangent[t].dot(m.shiftB - m.shiftA) + m.turnB.dot(row.crossB) -
+         m.turnA.dot(row.crossA);
+}
+
+void ImpulseSolver::solveFriction(Constraint& c, Point& p, bool anchored) {
   // Coulomb's cone: the tangent impulse is one vector in the contact plane, bounded by the disc
   // |J_t| <= mu J_n. Clamping each tangent on its own would bound it by a square instead, and a
   // slide along the square's diagonal would feel sqrt(2) mu N. Both rows read the velocity
@@ -853,8 +873,13 @@ void ImpulseSolver::solveFriction(Constraint& c, Point& p) {
                               first.crossA.dot(a.angularVelocity()),
                           c.tangent[1].dot(linear) + second.crossB.dot(b.angularVelocity()) -
                               second.crossA.dot(a.angularVelocity())};
-  const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * slip[0],
-                            p.tangentImpulse[1] - p.frictionMass * slip[1]};
+  // Anchored, a sticking point is also pulled back to where it first held: velocity rows alone
+  // hold it only as far as one pass converges, and what they miss adds up into creep
+  // (docs/solver.md, section 2d).
+  const double speed[2] = {anchored ? slip[0] + p.anchorSpeed[0] : slip[0],
+                           anchored ? slip[1] + p.anchorSpeed[1] : slip[1]};
+  const double wanted[2] = {p.tangentImpulse[0] - p.frictionMass * speed[0],
+                            p.tangentImpulse[1] - p.frictionMass * speed[1]};
   // Squared, so that a sticking point (the common case) needs no square root; nor does a point
   // that carries no load, whose bound is zero and whose friction is then released whatever the
   // slip. Those are common: a fifth of a pyramid's points are speculative ones between the side
@@ -1039,13 +1064,22 @@ void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inve
 }
 
 void ImpulseSolver::storeImpulses() {
+  const bool anchored = settings_.contactSolver == ContactSolver::SoftStep;
+  if (anchored) measureMotionIfMoved();
   for (Constraint& c : constraints_) {
+    const Motion motion = motionSincePrepare(c);
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       collision::ContactPoint& cp = c.manifold->points[i];
       const Accumulated sum = accumulated(c, i);
       cp.normalImpulse = sum.normal;
       cp.tangentImpulse[0] = sum.tangent0;
       cp.tangentImpulse[1] = sum.tangent1;
+      // A point whose friction reached its bound slides, and its anchor goes with it.
+      const double bound = c.friction * sum.normal;
+      const bool holds = sum.tangent0 * sum.tangent0 + sum.tangent1 * sum.tangent1 <
+                         kHeldShare * kHeldShare * bound * bound;
+      for (int t = 0; t < 2; ++t)
+        cp.drift[t] = anchored && holds ? currentDrift(c, c.points[i], motion, t) : 0.0;
     }
   }
 }

@@ -99,6 +99,8 @@ void writeManifold(ByteWriter& out, const Manifold& m) {
     out.f64(p.normalImpulse);
     out.f64(p.tangentImpulse[0]);
     out.f64(p.tangentImpulse[1]);
+    out.f64(p.drift[0]);
+    out.f64(p.drift[1]);
   }
   // The pose the points were built at: a restored world reuses them exactly when this one would.
   out.boolean(m.build.valid);
@@ -251,6 +253,8 @@ Manifold readManifold(ByteReader& in) {
     p.normalImpulse = in.f64();
     p.tangentImpulse[0] = in.f64();
     p.tangentImpulse[1] = in.f64();
+    p.drift[0] = in.f64();
+    p.drift[1] = in.f64();
   }
   m.build.valid = in.boolean();
   m.build.relativePose = in.pose();

@@ -1,5 +1,5 @@
 // Seeded random piles of spheres, boxes and cones poured into an open bin: with sleeping on the
-// whole pile must come to rest.
+// whole pile must fall asleep, and with it off come to rest.
 
 #include <gtest/gtest.h>
 
@@ -73,6 +73,26 @@ TEST_P(PileRest, WithSleepingEveryBodyIsAsleepWithinTenSeconds) {
   const std::vector<BodyId> ids = pourPile(world, GetParam());
   for (int step = 1; step <= 10 * 60; ++step) world.step(kDt);
   for (const BodyId id : ids) EXPECT_TRUE(world.body(id).isAsleep()) << world.body(id).name();
+}
+
+// With sleeping off, the pile's friction must hold it: a sticking contact's drift is pulled back
+// (docs/solver.md, section 2d), so over the last 10 s of 30 no body moves faster than 2 mm/s or
+// turns faster than 0.01 rad/s. Measured: 0.4, 0.2 and 1.0 mm/s, 0.001 to 0.002 rad/s, and on
+// twelve seeds every pile but one (11 mm/s); 2.6 to 216 mm/s on eight of the twelve without it.
+TEST_P(PileRest, AwakeEveryBodyIsAtRestOverTheLastTenOfThirtySeconds) {
+  World world;
+  const std::vector<BodyId> ids = pourPile(world, GetParam());
+  double fastest = 0.0, fastestTurn = 0.0;
+  for (int step = 1; step <= 30 * 60; ++step) {
+    world.step(kDt);
+    if (step <= 20 * 60) continue;
+    for (const BodyId id : ids) {
+      fastest = std::max(fastest, world.body(id).linearVelocity().norm());
+      fastestTurn = std::max(fastestTurn, world.body(id).angularVelocity().norm());
+    }
+  }
+  EXPECT_LT(fastest, 2e-3);
+  EXPECT_LT(fastestTurn, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PileRest, ::testing::Values(1u, 2u, 3u));

@@ -62,6 +62,7 @@ struct Point {
   std::uint32_t id = 0, age = 0;
   double normalImpulse = 0;
   std::array<double, 2> tangentImpulse{};
+  std::array<double, 2> drift{};
 };
 
 struct Manifold {
@@ -213,6 +214,7 @@ void visit(V& v, Snapshot& s) {
       v.u32(p.age, Tag::Word);
       v.f64(p.normalImpulse, Tag::Real);
       reals(v, p.tangentImpulse);
+      reals(v, p.drift);
     }
     v.u8(m.buildValid, Tag::Flag);
     reals(v, m.buildRelativePose);
@@ -295,7 +297,7 @@ public:
     auto push = [&](std::uint64_t v, int count) {
       for (int i = 0; i < count; ++i) out.push_back(static_cast<std::byte>(v >> (8 * i)));
     };
-    push(2, 4);  // the format version
+    push(3, 4);  // the format version
     push(payload_.size(), 8);
     push(fnv1a(payload_.data(), payload_.size()), 8);
     out.insert(out.end(), payload_.begin(), payload_.end());

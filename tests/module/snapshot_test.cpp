@@ -397,9 +397,9 @@ TEST(ModuleSnapshot, WrongMagicAndVersionAreNamed) {
   EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, scene); },
                                     {"bad magic", "TUMBSNAP"}));
   Bytes future(snapshot);
-  future[8] = std::byte{3};
+  future[8] = std::byte{4};
   EXPECT_TRUE(throwsErrorMentioning([&] { restoreSnapshot(*target.world, future); },
-                                    {"unsupported version 3", "reads version 2"}));
+                                    {"unsupported version 4", "reads version 3"}));
   EXPECT_TRUE(target.unchanged(before));
 }
 

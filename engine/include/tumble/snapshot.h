@@ -18,7 +18,7 @@
 namespace tumble {
 
 /// The format version this library writes and the only one it reads.
-inline constexpr std::uint32_t kSnapshotVersion = 2;
+inline constexpr std::uint32_t kSnapshotVersion = 3;
 
 /// The largest snapshot, header included, that is written or read (1 GiB): a header promising
 /// more is refused before anything is allocated for it.

@@ -29,6 +29,9 @@ struct ContactPoint {
   // Accumulated impulses the solver writes back after a step and reads to warm start the next.
   double normalImpulse = 0.0;              ///< N s, along the manifold normal
   std::array<double, 2> tangentImpulse{};  ///< N s, along tangent1 and tangent2
+  /// m, along tangent1 and tangent2: how far the two surfaces have slipped at the point while
+  /// its friction held (zero once it slides), for the solver to pull back.
+  std::array<double, 2> drift{};
 };
 
 /// Where the narrowphase last built a manifold. While the two colliders keep nearly this relative
