@@ -138,7 +138,7 @@ TEST(Stacking, StiffContactsHoldTheHeavyCubeOnALightOneToTwoMillimetres) {
 TEST(Stacking, StiffContactsHoldThePyramidOfTwoHundredTenCubesToThreeMillimetres) {
   World world(stiffContacts());
   const std::vector<BodyId> ids = pyramid(world, 20);
-  // 1.76 mm measured, the largest drift of any cube; 5.11 mm at the defaults.
+  // 1.15 mm measured, the largest drift of any cube; 6.16 mm at the defaults.
   EXPECT_LT(maxDrift(world, ids, 20.0), 3e-3);
 }
 
