@@ -25,8 +25,8 @@ constexpr double kMaxLoadStiffening = 2.0;
 // bound it slides, to rounding.
 constexpr double kHeldShare = 1.0 - 1e-6;
 // A sticking point's drift is pulled back at this share of its contact's bias rate. At the whole
-// rate a light cube under a heavy one, set turning, kept rocking at 0.15 rad/s; at a half it
-// comes to rest as before (docs/solver.md, section 2d).
+// rate a light cube under a heavy one, set turning, still turned at 0.085 rad/s after 30 s, and
+// at three quarters at 2e-3; at a half it comes to rest as before (docs/solver.md, section 2d).
 constexpr double kAnchorShare = 0.5;
 // The share of maxPushVelocity an overlap may still push out through the real velocities (see
 // splitDepth()).
