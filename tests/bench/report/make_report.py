@@ -326,17 +326,24 @@ class Report:
             base = self.one(scene, "tumble", "default", SWEEP_RATE)
             row = [scene, wanted, gyro]
             for e in extras:
-                r = self.one(scene, "tumble", e, SWEEP_RATE)
-                if r is None:
-                    row.append("-")
-                elif not r.ok:
-                    row.append(short(r.status))
-                elif base is None or not base.ok or base.cost <= 0:
-                    row.append("n/a")
-                else:
-                    row.append(f"{ratio(r.cost / base.cost)} (err {fmt(r.error)})")
+                row.append(self.against_default(
+                    self.one(scene, "tumble", e, SWEEP_RATE), base,
+                    lambda r, cost: f"{ratio(cost)} (err {fmt(r.error)})"))
             rows.append(row)
         self.table(header, rows)
+
+    @staticmethod
+    def against_default(run, base, cell):
+        """A table cell for a Tumble preset's run: `cell(run, cost relative to default)` where both
+        ran, else what stands in for the number ("-" not run, the status of a failed run, "n/a"
+        without a default to compare with)."""
+        if run is None:
+            return "-"
+        if not run.ok:
+            return short(run.status)
+        if base is None or not base.ok or base.cost <= 0:
+            return "n/a"
+        return cell(run, run.cost / base.cost)
 
     def write_stiffness(self):
         """The stacks' sag against the cost of the substeps that stiffen their contacts."""
@@ -349,15 +356,9 @@ class Report:
                 continue
             row = [scene, fmt(targets[scene]) if scene in targets else "-"]
             for name in presets:
-                r = self.one(scene, "tumble", name, SWEEP_RATE)
-                if r is None:
-                    row.append("-")
-                elif not r.ok:
-                    row.append(short(r.status))
-                elif not base.ok or base.cost <= 0:
-                    row.append(f"err {fmt(r.error)}, cost n/a")
-                else:
-                    row.append(f"err {fmt(r.error)}, {ratio(r.cost / base.cost)}")
+                row.append(self.against_default(
+                    self.one(scene, "tumble", name, SWEEP_RATE), base,
+                    lambda r, cost: f"err {fmt(r.error)}, {ratio(cost)}"))
             rows.append(row)
         if not rows:
             return
