@@ -10,7 +10,6 @@ add_library(tumble_collision
   src/fcl_adapter.cpp
   src/manifold.cpp
   src/manifold_build.cpp
-  src/manifold_match.cpp
   src/manifold_reduce.cpp
   src/narrow_phase.cpp
   src/pair_cache.cpp

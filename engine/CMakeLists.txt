@@ -8,6 +8,7 @@ get_target_property(tumble_xsimd_includes xsimd INTERFACE_INCLUDE_DIRECTORIES)
 add_library(tumble_engine
   src/body.cpp
   src/contact_lanes.cpp
+  src/contact_cache.cpp
   src/contact_solver.cpp
   src/field_table.cpp
   src/integrators.cpp

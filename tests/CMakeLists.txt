@@ -53,6 +53,7 @@ tumble_test_suite(tumble_dynamics_tests
   dynamics/elastic_chain_test.cpp
   dynamics/push_out_test.cpp
   dynamics/pile_rest_test.cpp
+  dynamics/contact_cache_test.cpp
 )
 # dzhanibekov_test compares with the catalogue's RK4 reference for torque-free rotation.
 target_link_libraries(tumble_dynamics_tests PRIVATE tumble_scene_catalog)

@@ -8,7 +8,6 @@
 
 #include "collision_world_impl.h"
 #include "fcl_adapter.h"
-#include "manifold_match.h"
 #include "narrow_phase_detail.h"
 #include "separation_bound.h"
 #include "tumble/collision/ray_cast.h"
@@ -149,7 +148,7 @@ void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
 
 Aabb CollisionWorld::worldAabb(ColliderId id) const { return impl_->find(id, "collider").aabb; }
 
-Manifold* CollisionWorld::findManifold(ColliderId a, ColliderId b) {
+const Manifold* CollisionWorld::findManifold(ColliderId a, ColliderId b) const {
   if (b < a) {
     std::swap(a, b);
   }
@@ -257,8 +256,6 @@ void CollisionWorld::update() {
   std::vector<ContactPair>& candidates = impl.spareCandidates;
   candidates.clear();
   cacheStats_ = {};
-  std::vector<bool>& reused = impl.reusedManifolds;
-  reused.clear();
   std::size_t kept = 0;  // manifolds closed up at the front of fresh
   for (std::size_t i = 0; i < pairCount; ++i) {
     if (kept == manifoldLimit) {
@@ -276,45 +273,12 @@ void CollisionWorld::update() {
     // Slots were handed out in pair order, so a manifold only ever moves towards the front.
     if (slots[i] != kept) fresh[kept] = fresh[slots[i]];
     TUMBLE_ASSERT(fresh[kept].pointCount <= kMaxManifoldPoints);
-    reused.push_back(outcome == PairOutcome::Reused);
     ++kept;
   }
   fresh.resize(kept);
 
-  // Persistence: both lists are sorted by (a, b), so one merge walk pairs them.
-  std::vector<ContactPair>& begin = impl.spareBegin;
-  std::vector<ContactPair>& persist = impl.sparePersist;
-  std::vector<ContactPair>& end = impl.spareEnd;
-  begin.clear();
-  persist.clear();
-  end.clear();
-  auto key = [](const Manifold& m) { return std::pair{m.a, m.b}; };
-  auto event = [](const Manifold& m) { return ContactPair{m.a, m.b, m.ownerA, m.ownerB}; };
-  old = 0;
-  for (std::size_t i = 0; i < fresh.size(); ++i) {
-    Manifold& m = fresh[i];
-    while (old < manifolds_.size() && key(manifolds_[old]) < key(m)) {
-      end.push_back(event(manifolds_[old++]));
-    }
-    if (old < manifolds_.size() && key(manifolds_[old]) == key(m)) {
-      // A reused manifold's points are the old ones: refreshFromCache carried them over.
-      if (!reused[i]) {
-        detail::matchManifold(manifolds_[old], m, settings_);
-      }
-      ++old;
-      persist.push_back(event(m));
-    } else {
-      begin.push_back(event(m));
-    }
-  }
-  while (old < manifolds_.size()) {
-    end.push_back(event(manifolds_[old++]));
-  }
   std::swap(manifolds_, fresh);
   candidates_.swap(candidates);
-  begin_.swap(begin);
-  persist_.swap(persist);
-  end_.swap(end);
   impl.apartPairs.swap(apartNow);
   impl.updatesSinceMark = std::min(impl.updatesSinceMark + 1, Impl::kNothingToUndo);
 }
@@ -331,9 +295,6 @@ bool CollisionWorld::undoToMark() {
     // The state the update replaced is still whole in its spare rooms.
     std::swap(manifolds_, impl.spareManifolds);
     candidates_.swap(impl.spareCandidates);
-    begin_.swap(impl.spareBegin);
-    persist_.swap(impl.sparePersist);
-    end_.swap(impl.spareEnd);
   }
   impl.updatesSinceMark = 0;
   if (settings_ != impl.markedSettings) setSettings(impl.markedSettings);

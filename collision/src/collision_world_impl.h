@@ -69,8 +69,6 @@ inline double pairMargin(const Collider& a, const Collider& b, double base) {
 
 inline void checkSettings(const CollisionSettings& s) {
   requireNonNegative(s.speculativeMargin, "settings.speculative_margin");
-  requireNonNegative(s.matchDistance, "settings.match_distance");
-  requireNonNegative(s.matchAngle, "settings.match_angle");
 }
 
 }  // namespace detail
@@ -89,8 +87,6 @@ struct CollisionWorld::Impl {
   /// The previous update's manifold storage, reused so that a pile of a thousand bodies does not
   /// reallocate (and copy) its manifolds every step.
   std::vector<Manifold> spareManifolds;
-  /// Per manifold of the update in progress: whether the pair cache refreshed it.
-  std::vector<bool> reusedManifolds;
   /// Per candidate pair of the update in progress: what became of it (filled out of order, in
   /// parallel, read in pair order).
   std::vector<detail::PairOutcome> pairOutcomes;
@@ -113,8 +109,8 @@ struct CollisionWorld::Impl {
   /// and the room the update in progress fills in their place. Not part of the contact state:
   /// an entry only ever skips a narrowphase that would have found the same (detail::stillApart).
   std::vector<detail::ApartPair> apartPairs, spareApartPairs;
-  /// The candidates and events an update builds aside; after it, the ones it replaced.
-  std::vector<ContactPair> spareCandidates, spareBegin, sparePersist, spareEnd;
+  /// The candidates an update builds aside; after it, the ones it replaced.
+  std::vector<ContactPair> spareCandidates;
   /// Updates since markUndoPoint() (kNothingToUndo once the state was replaced otherwise), and
   /// the settings then.
   static constexpr int kNothingToUndo = 2;

@@ -72,20 +72,10 @@ void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
     detail::requireFinite(p.localA, at + ".local_a");
     detail::requireFinite(p.localB, at + ".local_b");
     detail::requireFinite(p.depth, at + ".depth");
-    detail::requireNonNegative(p.normalImpulse, at + ".normal_impulse");
-    detail::requireFinite(p.tangentImpulse[0], at + ".tangent_impulse[0]");
-    detail::requireFinite(p.tangentImpulse[1], at + ".tangent_impulse[1]");
-    detail::requireFinite(p.drift[0], at + ".drift[0]");
-    detail::requireFinite(p.drift[1], at + ".drift[1]");
-    for (std::size_t j = 0; j < i; ++j) {
-      if (m.points[j].id == p.id) {
-        tumble::detail::throwField(at + ".id", p.id, "is used twice in one manifold");
-      }
-    }
   }
 }
 
-// Event pairs may name colliders removed since, so they are checked for order only.
+// Candidate pairs may name colliders removed since, so they are checked for order only.
 void checkPairList(const std::vector<ContactPair>& pairs, const std::string& field) {
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const ContactPair& p = pairs[i];
@@ -118,9 +108,6 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
     }
   }
   checkPairList(state.candidates, "contacts.candidates");
-  checkPairList(state.beginEvents, "contacts.begin_events");
-  checkPairList(state.persistEvents, "contacts.persist_events");
-  checkPairList(state.endEvents, "contacts.end_events");
 }
 
 }  // namespace
@@ -130,9 +117,6 @@ void CollisionWorld::saveContactState(ContactState& out) const {
   ::tumble::detail::reserveGrowing(out.manifolds, manifolds_.size());
   out.manifolds.assign(manifolds_.begin(), manifolds_.end());
   out.candidates.assign(candidates_.begin(), candidates_.end());
-  out.beginEvents.assign(begin_.begin(), begin_.end());
-  out.persistEvents.assign(persist_.begin(), persist_.end());
-  out.endEvents.assign(end_.begin(), end_.end());
 }
 
 void CollisionWorld::restoreContactState(const ContactState& state) {
@@ -145,9 +129,6 @@ void CollisionWorld::restoreContactState(const ContactState& state) {
   impl_->updatesSinceMark = Impl::kNothingToUndo;  // what it replaced is not kept
   manifolds_.assign(state.manifolds.begin(), state.manifolds.end());
   candidates_.assign(state.candidates.begin(), state.candidates.end());
-  begin_.assign(state.beginEvents.begin(), state.beginEvents.end());
-  persist_.assign(state.persistEvents.begin(), state.persistEvents.end());
-  end_.assign(state.endEvents.begin(), state.endEvents.end());
 }
 
 CollisionState CollisionWorld::exportState() const {
@@ -207,17 +188,11 @@ void CollisionWorld::importState(const CollisionState& state) {
   }
   std::vector<Manifold> manifolds(state.contacts.manifolds);
   std::vector<ContactPair> candidates(state.contacts.candidates);
-  std::vector<ContactPair> begin(state.contacts.beginEvents);
-  std::vector<ContactPair> persist(state.contacts.persistEvents);
-  std::vector<ContactPair> end(state.contacts.endEvents);
 
   impl_.swap(fresh);
   settings_ = state.contacts.settings;
   manifolds_.swap(manifolds);
   candidates_.swap(candidates);
-  begin_.swap(begin);
-  persist_.swap(persist);
-  end_.swap(end);
 }
 
 }  // namespace tumble::collision

@@ -106,7 +106,6 @@ bool collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA, const
     p.localA = poseA.inverseTransformPoint(pairs[i].onA);
     p.localB = poseB.inverseTransformPoint(pairs[i].onB);
     p.depth = pairs[i].depth;
-    p.id = static_cast<std::uint32_t>(i);
   }
   return true;
 }

@@ -117,7 +117,8 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
   // A freshly built point has its anchors on one line along the normal; one that drifted across
   // it by more than the pose allows no longer faces the other surface.
   const double slideLimit = 2.0 * tolerance + angle * longest;
-  for (const ContactPoint& p : cached.contacts()) {
+  for (std::size_t i = 0; i < cached.pointCount; ++i) {
+    const ContactPoint& p = cached.points[i];
     const Vec3 onA = a.bodyRotation * p.localA + a.bodyPosition;
     const Vec3 onB = b.bodyRotation * p.localB + b.bodyPosition;
     const Vec3 gap = onA - onB;
@@ -129,12 +130,7 @@ bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const Cach
     q = p;
     q.position = 0.5 * (onA + onB);
     q.depth = depth;
-    q.age = p.age + 1;
-    const Vec3 friction =
-        p.tangentImpulse[0] * cached.tangent1 + p.tangentImpulse[1] * cached.tangent2;
-    q.tangentImpulse = {friction.dot(out.tangent1), friction.dot(out.tangent2)};
-    const Vec3 drift = p.drift[0] * cached.tangent1 + p.drift[1] * cached.tangent2;
-    q.drift = {drift.dot(out.tangent1), drift.dot(out.tangent2)};
+    q.refreshedFrom = static_cast<std::uint8_t>(i);
   }
   return out.pointCount > 0;
 }

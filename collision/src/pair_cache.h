@@ -34,8 +34,7 @@ void recordBuild(Manifold& m, const Pose& shapeA, const Pose& shapeB, double mar
 /// The manifold `cached` (of the previous update, anchors in the bodies' frames) refreshed to the
 /// colliders' current poses into `out`, when its build pose is near enough and at least one point
 /// is still within the margin. False when the narrowphase must run instead; `out` is then
-/// unspecified. Ids and impulses are carried over (ages counted, friction turned into the
-/// new tangents) as matching would carry them, since every point is its old self.
+/// unspecified. Each point kept names the cached point it is (ContactPoint::refreshedFrom).
 bool refreshFromCache(const Manifold& cached, const CacheGeometry& a, const CacheGeometry& b,
                       double margin, Manifold& out);
 

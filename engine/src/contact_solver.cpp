@@ -155,8 +155,10 @@ Softness ImpulseSolver::loadSoftness(const Softness& softness, double mass, doub
   return scaleSpringMass(softness, std::clamp(loadMass / mass, 1.0, kMaxLoadStiffening));
 }
 
-void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
+void ImpulseSolver::prepare(std::span<const collision::Manifold> manifolds,
+                            std::span<ManifoldMemory> memories, std::span<Body* const> bodies,
                             const WorldSettings& settings, double h) {
+  TUMBLE_ASSERT(memories.size() == manifolds.size());
   settings_ = settings;
   gravityNorm_ = settings.gravity.norm();
   passAtPrepare_ = pass_;
@@ -202,8 +204,9 @@ void ImpulseSolver::prepare(std::span<collision::Manifold> manifolds, std::span<
   const Split split{splitContact, splitStatic};
   orderByLevel(manifolds);
   for (const std::uint32_t index : levelOrder_) {
-    collision::Manifold& m = manifolds[index];
-    buildConstraint(m, h, split, points_.data() + pointsUsed, constraints_.emplace_back());
+    const collision::Manifold& m = manifolds[index];
+    buildConstraint(m, memories[index], h, split, points_.data() + pointsUsed,
+                    constraints_.emplace_back());
     pointsUsed += m.pointCount;
   }
   // What the constraints share: each body's reach and pose at prepare, the push list.
@@ -325,11 +328,11 @@ void ImpulseSolver::orderByLevel(std::span<const collision::Manifold> manifolds)
   levelOrder_.swap(sortedOrder_);
 }
 
-void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Split& split,
-                                    Point* points, Constraint& c) const {
+void ImpulseSolver::buildConstraint(const collision::Manifold& m, ManifoldMemory& memory, double h,
+                                    const Split& split, Point* points, Constraint& c) const {
   Body* a = bodies_[static_cast<std::size_t>(m.ownerA >> 32)];
   Body* b = bodies_[static_cast<std::size_t>(m.ownerB >> 32)];
-  c.manifold = &m;
+  c.memory = &memory;
   c.a = a;
   c.b = b;
   c.normal = m.normal;
@@ -363,6 +366,7 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
   const bool softStep = settings_.contactSolver == ContactSolver::SoftStep;
   for (std::size_t i = 0; i < m.pointCount; ++i) {
     const collision::ContactPoint& cp = m.points[i];
+    const PointMemory& kept = memory.points[i];
     Point& p = c.points[i];
     p.leverA = a->orientation() * cp.localA;
     p.leverB = b->orientation() * cp.localB;
@@ -371,14 +375,14 @@ void ImpulseSolver::buildConstraint(collision::Manifold& m, double h, const Spli
     for (std::size_t r = 0; r < 3; ++r)
       p.rows[r] = makeRow(*a, *b, p.leverA, p.leverB, *directions[r]);
     p.normalMass = rowMass(*a, *b, p.rows[0]);
-    p.normalImpulse = cp.normalImpulse;
+    p.normalImpulse = kept.normalImpulse;
     p.softness = springFor(p.normalMass, p.normalImpulse);
-    p.tangentImpulse[0] = cp.tangentImpulse[0];
-    p.tangentImpulse[1] = cp.tangentImpulse[1];
+    p.tangentImpulse[0] = kept.tangentImpulse[0];
+    p.tangentImpulse[1] = kept.tangentImpulse[1];
     for (int t = 0; t < 2; ++t) {
-      p.drift[t] = cp.drift[t];
+      p.drift[t] = kept.drift[t];
       // Pulled back at a share of the contact's bias rate, as an overlap is pushed out.
-      p.anchorSpeed[t] = softStep ? kAnchorShare * p.softness.biasRate * cp.drift[t] : 0.0;
+      p.anchorSpeed[t] = softStep ? kAnchorShare * p.softness.biasRate * kept.drift[t] : 0.0;
     }
     p.frictionMass = frictionMass(*a, *b, p.rows[1], p.rows[2]);
     // Only the sequential impulse variant reads it: the soft step resolves impacts itself.
@@ -1069,7 +1073,7 @@ void ImpulseSolver::storeImpulses() {
   for (Constraint& c : constraints_) {
     const Motion motion = motionSincePrepare(c);
     for (std::size_t i = 0; i < c.pointCount; ++i) {
-      collision::ContactPoint& cp = c.manifold->points[i];
+      PointMemory& cp = c.memory->points[i];
       const Accumulated sum = accumulated(c, i);
       cp.normalImpulse = sum.normal;
       cp.tangentImpulse[0] = sum.tangent0;

@@ -1,9 +1,10 @@
 #pragma once
 // Contact constraints built from the collision manifolds and solved by sequential impulses.
 //
-// One ImpulseSolver lives for one step: prepare() reads the manifolds and the bodies, the world
-// then interleaves warmStart / solve / integrate / relax per substep, and storeImpulses() writes
-// the accumulated impulses back into the manifolds so the next step can warm start from them.
+// One ImpulseSolver lives for one step: prepare() reads the manifolds, their memories in the
+// contact cache and the bodies, the world then interleaves warmStart / solve / integrate / relax
+// per substep, and storeImpulses() writes the accumulated impulses back into the memories so the
+// next step can warm start from them.
 // Derivations: docs/solver.md.
 
 #include <array>
@@ -15,6 +16,7 @@
 #include "contact_lanes.h"
 #include "tumble/body.h"
 #include "tumble/collision/manifold.h"
+#include "tumble/contact_cache.h"
 #include "tumble/world_settings.h"
 
 namespace tumble::detail {
@@ -37,9 +39,10 @@ public:
     Vec3 angularA = Vec3::Zero(), angularB = Vec3::Zero();  // 1/(kg m): I_w^-1 (r x d)
   };
 
-  /// `bodies[i]` is the body whose collision owner decodes to slot i (nullptr for free slots).
-  void prepare(std::span<collision::Manifold> manifolds, std::span<Body* const> bodies,
-               const WorldSettings& settings, double h);
+  /// `memories[k]` is what persists of `manifolds[k]`; `bodies[i]` is the body whose collision
+  /// owner decodes to slot i (nullptr for free slots).
+  void prepare(std::span<const collision::Manifold> manifolds, std::span<ManifoldMemory> memories,
+               std::span<Body* const> bodies, const WorldSettings& settings, double h);
   /// Impacts within the substep h about to be solved: every point of a manifold with restitution
   /// whose gap closes within h (or that already overlaps) and that meets faster than the
   /// restitution threshold leaves at e times its impact speed, resolved as a sequence of
@@ -59,7 +62,7 @@ public:
   /// world has integrated positions, every substep: the push velocities are then spent, and the
   /// bodies' motion since prepare is measured again before the next pass reads it.
   void applyPush(double h);
-  /// Writes the impulses back into the manifolds, and moves the sweep order on for the next step.
+  /// Writes the impulses back into the memories, and moves the sweep order on for the next step.
   void storeImpulses();
   std::size_t pointCount() const { return pointCount_; }
   /// Sweeps run so far: their count orders the next sweep, so it is part of the world's state.
@@ -87,7 +90,7 @@ private:
     std::array<Row, 3> rows{};
   };
   struct Constraint {
-    collision::Manifold* manifold;
+    ManifoldMemory* memory;  // where storeImpulses() writes the point impulses
     Body* a;
     Body* b;
     Vec3 normal, tangent[2];
@@ -125,8 +128,8 @@ private:
   };
   /// One manifold's constraint, from the manifold and its bodies alone, its points written from
   /// `points` on.
-  void buildConstraint(collision::Manifold& m, double h, const Split& split, Point* points,
-                       Constraint& c) const;
+  void buildConstraint(const collision::Manifold& m, ManifoldMemory& memory, double h,
+                       const Split& split, Point* points, Constraint& c) const;
   /// Fills levelOrder_ with the indices of the manifolds that need a constraint, in the order
   /// the constraints are built and swept, and levelEnd_ with where each level ends in it (a
   /// level may be empty). No two constraints of a level share a moving body.

@@ -80,7 +80,9 @@ void writePairs(ByteWriter& out, const std::vector<ContactPair>& pairs) {
   }
 }
 
-void writeManifold(ByteWriter& out, const Manifold& m) {
+// A manifold and its memory, interleaved point by point: the anchors are stored once, as both
+// hold the same.
+void writeManifold(ByteWriter& out, const Manifold& m, const ManifoldMemory& memory) {
   out.u32(m.a);
   out.u32(m.b);
   out.u64(m.ownerA);
@@ -89,18 +91,20 @@ void writeManifold(ByteWriter& out, const Manifold& m) {
   out.vec3(m.tangent1);
   out.vec3(m.tangent2);
   out.u8(static_cast<std::uint8_t>(m.pointCount));
-  for (const collision::ContactPoint& p : m.contacts()) {
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
+    const collision::ContactPoint& p = m.points[i];
+    const PointMemory& kept = memory.points[i];
     out.vec3(p.position);
     out.vec3(p.localA);
     out.vec3(p.localB);
     out.f64(p.depth);
-    out.u32(p.id);
-    out.u32(p.age);
-    out.f64(p.normalImpulse);
-    out.f64(p.tangentImpulse[0]);
-    out.f64(p.tangentImpulse[1]);
-    out.f64(p.drift[0]);
-    out.f64(p.drift[1]);
+    out.u32(kept.id);
+    out.u32(kept.age);
+    out.f64(kept.normalImpulse);
+    out.f64(kept.tangentImpulse[0]);
+    out.f64(kept.tangentImpulse[1]);
+    out.f64(kept.drift[0]);
+    out.f64(kept.drift[1]);
   }
   // The pose the points were built at: a restored world reuses them exactly when this one would.
   out.boolean(m.build.valid);
@@ -109,7 +113,7 @@ void writeManifold(ByteWriter& out, const Manifold& m) {
   out.f64(m.build.margin);
 }
 
-void writeCollision(ByteWriter& out, const CollisionState& state) {
+void writeCollision(ByteWriter& out, const CollisionState& state, const ContactCache& cache) {
   out.u32(state.nextId);
   out.u32(static_cast<std::uint32_t>(state.colliders.size()));
   for (const ColliderRecord& c : state.colliders) {
@@ -124,14 +128,15 @@ void writeCollision(ByteWriter& out, const CollisionState& state) {
   }
   const collision::ContactState& contacts = state.contacts;
   out.f64(contacts.settings.speculativeMargin);
-  out.f64(contacts.settings.matchDistance);
-  out.f64(contacts.settings.matchAngle);
+  out.f64(kContactMatchDistance);
+  out.f64(kContactMatchAngle);
   out.u32(static_cast<std::uint32_t>(contacts.manifolds.size()));
-  for (const Manifold& m : contacts.manifolds) writeManifold(out, m);
+  for (std::size_t i = 0; i < contacts.manifolds.size(); ++i)
+    writeManifold(out, contacts.manifolds[i], cache.memories()[i]);
   writePairs(out, contacts.candidates);
-  writePairs(out, contacts.beginEvents);
-  writePairs(out, contacts.persistEvents);
-  writePairs(out, contacts.endEvents);
+  writePairs(out, cache.beginEvents());
+  writePairs(out, cache.persistEvents());
+  writePairs(out, cache.endEvents());
 }
 
 // ---- reading ---------------------------------------------------------------------------------
@@ -230,8 +235,7 @@ std::vector<ContactPair> readPairs(ByteReader& in) {
   return pairs;
 }
 
-Manifold readManifold(ByteReader& in) {
-  Manifold m;
+void readManifold(ByteReader& in, Manifold& m, ManifoldMemory& memory) {
   m.a = in.u32();
   m.b = in.u32();
   m.ownerA = in.u64();
@@ -243,28 +247,46 @@ Manifold readManifold(ByteReader& in) {
   if (m.pointCount > collision::kMaxManifoldPoints) {
     in.fail("point_count = " + std::to_string(m.pointCount) + ": must be at most 4");
   }
-  for (collision::ContactPoint& p : m.contacts()) {
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
+    collision::ContactPoint& p = m.points[i];
+    PointMemory& kept = memory.points[i];
     p.position = in.vec3();
-    p.localA = in.vec3();
-    p.localB = in.vec3();
+    p.localA = kept.localA = in.vec3();
+    p.localB = kept.localB = in.vec3();
     p.depth = in.f64();
-    p.id = in.u32();
-    p.age = in.u32();
-    p.normalImpulse = in.f64();
-    p.tangentImpulse[0] = in.f64();
-    p.tangentImpulse[1] = in.f64();
-    p.drift[0] = in.f64();
-    p.drift[1] = in.f64();
+    kept.id = in.u32();
+    kept.age = in.u32();
+    kept.normalImpulse = in.f64();
+    kept.tangentImpulse[0] = in.f64();
+    kept.tangentImpulse[1] = in.f64();
+    kept.drift[0] = in.f64();
+    kept.drift[1] = in.f64();
   }
   m.build.valid = in.boolean();
   m.build.relativePose = in.pose();
   m.build.normalInA = in.vec3();
   m.build.margin = in.f64();
-  return m;
+  memory.a = m.a;
+  memory.b = m.b;
+  memory.ownerA = m.ownerA;
+  memory.ownerB = m.ownerB;
+  memory.normal = m.normal;
+  memory.tangent1 = m.tangent1;
+  memory.tangent2 = m.tangent2;
+  memory.pointCount = m.pointCount;
 }
 
-CollisionState readCollision(ByteReader& in) {
-  CollisionState state;
+// The collision world's part of the contacts and the contact cache's, as stored together.
+struct StoredCollision {
+  CollisionState collision;
+  ContactCacheState cache;
+  double matchDistance = 0.0;  // m, as stored: the world only ever uses kContactMatchDistance
+  double matchAngle = 0.0;     // rad, likewise kContactMatchAngle
+};
+
+StoredCollision readCollision(ByteReader& in) {
+  StoredCollision stored;
+  CollisionState& state = stored.collision;
   in.section("collision");
   state.nextId = in.u32();
   state.colliders.resize(in.count(kMinColliderBytes));
@@ -283,19 +305,20 @@ CollisionState readCollision(ByteReader& in) {
   in.section("contacts");
   collision::ContactState& contacts = state.contacts;
   contacts.settings.speculativeMargin = in.f64();
-  contacts.settings.matchDistance = in.f64();
-  contacts.settings.matchAngle = in.f64();
+  stored.matchDistance = in.f64();
+  stored.matchAngle = in.f64();
   contacts.manifolds.resize(in.count(kMinManifoldBytes));
+  stored.cache.memories.resize(contacts.manifolds.size());
   for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
     in.section("manifold " + std::to_string(i));
-    contacts.manifolds[i] = readManifold(in);
+    readManifold(in, contacts.manifolds[i], stored.cache.memories[i]);
   }
   in.section("contact pairs");
   contacts.candidates = readPairs(in);
-  contacts.beginEvents = readPairs(in);
-  contacts.persistEvents = readPairs(in);
-  contacts.endEvents = readPairs(in);
-  return state;
+  stored.cache.beginEvents = readPairs(in);
+  stored.cache.persistEvents = readPairs(in);
+  stored.cache.endEvents = readPairs(in);
+  return stored;
 }
 
 void requireZero(const Vec3& v, const char* field, const char* reason) {
@@ -426,7 +449,8 @@ bool sameOwners(const Manifold& m, const ContactPair& p) {
 
 // Every update() rebuilds the manifolds from its candidate pairs and reports each manifold as
 // begun or persisting and each vanished one as ended; nothing else changes those lists.
-void checkContactReferences(const CollisionState& state, const std::vector<SlotState>& slots) {
+void checkContactReferences(const CollisionState& state, const ContactCacheState& cache,
+                            const std::vector<SlotState>& slots) {
   const ContactReferences refs(state, slots);
   const collision::ContactState& contacts = state.contacts;
   for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
@@ -434,9 +458,9 @@ void checkContactReferences(const CollisionState& state, const std::vector<SlotS
   }
   const std::pair<const std::vector<ContactPair>*, const char*> lists[] = {
       {&contacts.candidates, "contacts.candidates"},
-      {&contacts.beginEvents, "contacts.begin_events"},
-      {&contacts.persistEvents, "contacts.persist_events"},
-      {&contacts.endEvents, "contacts.end_events"}};
+      {&cache.beginEvents, "contacts.begin_events"},
+      {&cache.persistEvents, "contacts.persist_events"},
+      {&cache.endEvents, "contacts.end_events"}};
   for (const auto& [list, name] : lists) {
     for (std::size_t i = 0; i < list->size(); ++i) refs.checkPair((*list)[i], indexed(name, i));
   }
@@ -455,21 +479,21 @@ void checkContactReferences(const CollisionState& state, const std::vector<SlotS
       throw Error(field + ": no candidate pair (" + std::to_string(m.a) + ", " +
                   std::to_string(m.b) + ") with its owners");
     }
-    const ContactPair* begun = find(contacts.beginEvents, m);
-    const ContactPair* persisting = find(contacts.persistEvents, m);
+    const ContactPair* begun = find(cache.beginEvents, m);
+    const ContactPair* persisting = find(cache.persistEvents, m);
     if ((begun == nullptr) == (persisting == nullptr) ||
         !sameOwners(m, begun ? *begun : *persisting)) {
       throw Error(field +
                   ": must be in exactly one of begin_events and persist_events, with its owners");
     }
-    if (find(contacts.endEvents, m) != nullptr) {
+    if (find(cache.endEvents, m) != nullptr) {
       throw Error(field + ": its pair is also in end_events");
     }
   }
   // Each begun or persisting pair has its manifold (and the lists hold each pair once).
-  if (contacts.beginEvents.size() + contacts.persistEvents.size() != contacts.manifolds.size()) {
-    throw Error("contacts: " + std::to_string(contacts.beginEvents.size()) + " begin and " +
-                std::to_string(contacts.persistEvents.size()) + " persist events for " +
+  if (cache.beginEvents.size() + cache.persistEvents.size() != contacts.manifolds.size()) {
+    throw Error("contacts: " + std::to_string(cache.beginEvents.size()) + " begin and " +
+                std::to_string(cache.persistEvents.size()) + " persist events for " +
                 std::to_string(contacts.manifolds.size()) + " manifolds");
   }
 }
@@ -578,7 +602,7 @@ void SnapshotCodec::encode(const World& world, ByteWriter& out) {
   }
   out.u32(static_cast<std::uint32_t>(world.freeSlots_.size()));
   for (std::uint32_t index : world.freeSlots_) out.u32(index);
-  writeCollision(out, world.collision_.exportState());
+  writeCollision(out, world.collision_.exportState(), world.contactCache_);
 }
 
 void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
@@ -637,7 +661,8 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
             " slots are free and reusable");
   }
 
-  CollisionState collision = readCollision(in);
+  StoredCollision stored = readCollision(in);
+  const CollisionState& collision = stored.collision;
   in.section("");
   if (in.remaining() != 0) {
     in.fail(std::to_string(in.remaining()) + " bytes after the end of the state");
@@ -680,18 +705,18 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
     collision::detail::requireInRange(contact.speculativeMargin, World::kBaseSpeculativeMargin,
                                       World::kMaxSpeculativeMargin,
                                       "contacts.settings.speculative_margin");
-    const collision::CollisionSettings built;
-    if (contact.matchDistance != built.matchDistance) {
-      tumble::detail::throwField("contacts.settings.match_distance", contact.matchDistance,
+    if (stored.matchDistance != kContactMatchDistance) {
+      tumble::detail::throwField("contacts.settings.match_distance", stored.matchDistance,
                                  "the world never changes it from its default");
     }
-    if (contact.matchAngle != built.matchAngle) {
-      tumble::detail::throwField("contacts.settings.match_angle", contact.matchAngle,
+    if (stored.matchAngle != kContactMatchAngle) {
+      tumble::detail::throwField("contacts.settings.match_angle", stored.matchAngle,
                                  "the world never changes it from its default");
     }
+    validate(stored.cache, collision.contacts.manifolds);
     std::vector<SlotState> slotStates;
     for (const World::Slot& slot : slots) slotStates.push_back({slot.generation, slot.alive});
-    checkContactReferences(collision, slotStates);
+    checkContactReferences(collision, stored.cache, slotStates);
   });
 
   // Everything that can fail does so before the world is touched: the collision import checks
@@ -700,6 +725,7 @@ void SnapshotCodec::decodeInto(World& world, ByteReader& in) {
   solver->setPasses(solverPasses);
   in.section("");
   checked(in, [&] { world.collision_.importState(collision); });
+  world.contactCache_.restore(stored.cache);
   world.settings_ = settings;
   world.slots_ = std::move(slots);
   world.freeSlots_ = std::move(freeSlots);

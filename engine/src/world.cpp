@@ -245,13 +245,16 @@ void World::syncColliderPoses() {
   }
 }
 
-void World::updateContacts() { collision_.update(); }
+void World::updateContacts() {
+  collision_.update();
+  contactCache_.update(collision_.manifolds());
+}
 
 std::vector<World::ContactEvent> World::contactEvents(ContactEventKind kind) const {
   const std::vector<collision::ContactPair>& pairs =
-      kind == ContactEventKind::Begin     ? collision_.beginEvents()
-      : kind == ContactEventKind::Persist ? collision_.persistEvents()
-                                          : collision_.endEvents();
+      kind == ContactEventKind::Begin     ? contactCache_.beginEvents()
+      : kind == ContactEventKind::Persist ? contactCache_.persistEvents()
+                                          : contactCache_.endEvents();
   std::vector<ContactEvent> events;
   events.reserve(pairs.size());
   const std::span<const collision::Manifold> manifolds = collision_.manifolds();
@@ -266,9 +269,11 @@ std::vector<World::ContactEvent> World::contactEvents(ContactEventKind kind) con
     if (kind != ContactEventKind::End && it != manifolds.end() && it->a == pair.a &&
         it->b == pair.b) {
       event.normal = it->normal;
-      for (const collision::ContactPoint& point : it->contacts()) {
-        event.point += point.position / double(it->pointCount);
-        if (lastSubstep_ > 0.0) event.normalForce += point.normalImpulse / lastSubstep_;
+      const ManifoldMemory& memory =
+          contactCache_.memories()[static_cast<std::size_t>(it - manifolds.begin())];
+      for (std::size_t i = 0; i < it->pointCount; ++i) {
+        event.point += it->points[i].position / double(it->pointCount);
+        if (lastSubstep_ > 0.0) event.normalForce += memory.points[i].normalImpulse / lastSubstep_;
       }
     }
     events.push_back(event);

@@ -111,7 +111,11 @@ void World::step(double dt) {
   // update deep, which is all a step in one piece needs; a step in several is copied.
   saveMotion();
   collision_.markUndoPoint();
-  if (pieces > 1) collision_.saveContactState(savedContacts_);
+  contactCache_.markUndoPoint();
+  if (pieces > 1) {
+    collision_.saveContactState(savedContacts_);
+    contactCache_.save(savedCache_);
+  }
   const StepWarnings savedWarnings = warnings_;
   const std::size_t savedPoints = solvedPoints_;
   const double savedSubstep = lastSubstep_;
@@ -119,9 +123,14 @@ void World::step(double dt) {
   const auto undo = [&] {
     restoreMotion();
     if (collidersMoved) syncColliderPoses();
-    if (!collision_.undoToMark()) {
+    // The two are updated together (updateContacts), so both keep the same one update.
+    const bool swappedBack = collision_.undoToMark();
+    const bool cacheSwappedBack = contactCache_.undoToMark();
+    TUMBLE_ASSERT(swappedBack == cacheSwappedBack);
+    if (!swappedBack) {
       TUMBLE_ASSERT(pieces > 1);  // only a step in pieces updates more than once
       collision_.restoreContactState(savedContacts_);
+      contactCache_.restore(savedCache_);
     }
     solver_->setPasses(solverPasses_);
     warnings_ = savedWarnings;
@@ -247,7 +256,7 @@ void World::prepareContacts(double h) {
     if (slots_[i].alive) bodyBySlot_[i] = &slots_[i].body;
   }
   lastSubstep_ = h;
-  solver_->prepare(collision_.manifolds(), bodyBySlot_, settings_, h);
+  solver_->prepare(collision_.manifolds(), contactCache_.memories(), bodyBySlot_, settings_, h);
   solvedPoints_ = solver_->pointCount();
 }
 

@@ -5,9 +5,10 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(tumble_collision_bench collision_bench.cpp)
   # The benchmark times the pipeline's stages one by one, so it reaches the library's private
-  # headers (none of which include FCL).
+  # headers (none of which include FCL); the engine, for the contact cache that matches points.
   target_include_directories(tumble_collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/collision/src)
-  target_link_libraries(tumble_collision_bench PRIVATE tumble::collision tumble_options benchmark::benchmark)
+  target_link_libraries(tumble_collision_bench PRIVATE tumble::engine tumble_options
+    benchmark::benchmark)
 else()
   message(STATUS "tumble_collision_bench: Google Benchmark not found, not built")
 endif()

@@ -1,6 +1,6 @@
-// Cost of each collision stage: FCL's contact query per pair type, Tumble's manifold build and
-// match, the public stateless collide(), the broadphase at 1,000 and 10,000 bodies, and a whole
-// CollisionWorld::update() on a resting scene.
+// Cost of each collision stage: FCL's contact query per pair type, Tumble's manifold build, the
+// engine's contact cache matching a rebuilt manifold, the public stateless collide(), the
+// broadphase at 1,000 and 10,000 bodies, and a whole CollisionWorld::update() on a resting scene.
 
 #include <benchmark/benchmark.h>
 
@@ -13,9 +13,9 @@
 #include "broadphase.h"
 #include "fcl_adapter.h"
 #include "manifold_build.h"
-#include "manifold_match.h"
 #include "tumble/collision/collision_world.h"
 #include "tumble/collision/narrow_phase.h"
+#include "tumble/contact_cache.h"
 
 namespace {
 
@@ -98,11 +98,12 @@ void manifoldMatch(benchmark::State& state) {
   Pose moved = c.pb;
   moved.position.x() += 1e-3;
   const Manifold fresh = *collide(c.a, c.pa, c.b, moved, 0.02);
-  const CollisionSettings settings;
+  ContactCache cache;
   for (auto _ : state) {
-    Manifold m = fresh;
-    detail::matchManifold(previous, m, settings);
-    benchmark::DoNotOptimize(m);
+    // The rebuilt manifold's points are matched to the last update's; then back again.
+    cache.update(std::span(&previous, 1));
+    cache.update(std::span(&fresh, 1));
+    benchmark::DoNotOptimize(cache.memories().data());
   }
 }
 BENCHMARK(manifoldMatch);

@@ -5,7 +5,7 @@ add_executable(tumble_collision_tests
   narrow_phase_test.cpp
   near_touching_test.cpp
   pair_cache_test.cpp
-  persistence_test.cpp
+  manifold_update_test.cpp
   public_headers_test.cpp
   ray_cast_test.cpp
   speculative_motion_test.cpp

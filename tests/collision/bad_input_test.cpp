@@ -78,9 +78,9 @@ TEST(CollisionBadInput, SettingsNarrowphaseAndRays) {
   expectError([&] { CollisionWorld w(s); }, "settings.speculative_margin");
   CollisionWorld world;
   s = {};
-  s.matchDistance = kNaN;
-  expectError([&] { world.setSettings(s); }, "settings.match_distance");
-  EXPECT_EQ(world.settings().matchDistance, CollisionSettings{}.matchDistance);
+  s.speculativeMargin = kNaN;
+  expectError([&] { world.setSettings(s); }, "settings.speculative_margin");
+  EXPECT_EQ(world.settings().speculativeMargin, CollisionSettings{}.speculativeMargin);
 
   expectError([] { collide(Sphere{-1}, Pose{}, Sphere{1}, Pose{}); }, "a.sphere.radius");
   expectError([] { collide(Sphere{1}, Pose{}, Cone{1, 0}, Pose{}); }, "b.cone.height");

@@ -52,16 +52,6 @@ void move(CollisionWorld& world, const std::vector<ColliderId>& ids, int k) {
   world.setBodyPose(ids[3], at(Vec3(0.1, 0.7 - 0.02 * k, 0.0)));
 }
 
-// Stands in for a solver: impulses that depend on the point, so carrying them is visible.
-void writeImpulses(CollisionWorld& world, int k) {
-  for (Manifold& m : world.manifolds()) {
-    for (ContactPoint& p : m.contacts()) {
-      p.normalImpulse += 0.1 * (k + 1) + std::abs(p.localA.x());
-      p.tangentImpulse = {0.01 * k, -0.02 * p.id};
-    }
-  }
-}
-
 std::vector<std::uint64_t> words(const CollisionWorld& world) {
   std::vector<std::uint64_t> out;
   auto real = [&](double v) { out.push_back(std::bit_cast<std::uint64_t>(v)); };
@@ -72,17 +62,12 @@ std::vector<std::uint64_t> words(const CollisionWorld& world) {
       for (int i = 0; i < 3; ++i) real(p.localA[i]);
       for (int i = 0; i < 3; ++i) real(p.localB[i]);
       real(p.depth);
-      out.insert(out.end(), {p.id, p.age});
-      real(p.normalImpulse);
-      real(p.tangentImpulse[0]);
-      real(p.tangentImpulse[1]);
+      out.push_back(p.refreshedFrom);
     }
   }
-  for (const auto* list : {&world.candidatePairs(), &world.beginEvents(), &world.persistEvents(),
-                           &world.endEvents()}) {
-    out.push_back(list->size());
-    for (const ContactPair& p : *list) out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
-  }
+  out.push_back(world.candidatePairs().size());
+  for (const ContactPair& p : world.candidatePairs())
+    out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
   real(world.settings().speculativeMargin);
   out.push_back(world.colliderCount());
   return out;
@@ -92,7 +77,6 @@ void advance(CollisionWorld& world, const std::vector<ColliderId>& ids, int from
   for (int k = from; k < to; ++k) {
     move(world, ids, k);
     world.update();
-    writeImpulses(world, k);
   }
 }
 
@@ -105,18 +89,14 @@ TEST(CollisionState, ImportedWorldContinuesBitIdentically) {
   EXPECT_EQ(state.colliders.size(), 4u);
   EXPECT_EQ(state.nextId, ids.back() + 1);
 
-  CollisionWorld copy(CollisionSettings{0.5, 0.1, 0.5});
+  CollisionWorld copy(CollisionSettings{0.5});
   populate(copy);  // other colliders and settings, all replaced
   copy.importState(state);
   EXPECT_EQ(words(copy), words(original));
   advance(original, ids, 12, 24);
   advance(copy, ids, 12, 24);
   EXPECT_EQ(words(copy), words(original));
-  bool aged = false;
-  for (const Manifold& m : copy.manifolds()) {
-    for (const ContactPoint& p : m.contacts()) aged = aged || p.age > 10;
-  }
-  EXPECT_TRUE(aged) << "points should persist across the import";
+  EXPECT_GT(copy.pairCacheStats().reused, 0u) << "the imported manifolds should be reused";
   // New ids continue where the exporting world stopped.
   ColliderDef extra;
   extra.owner = 11;
@@ -135,9 +115,8 @@ TEST(CollisionState, SavedContactStateUndoesAnUpdateAndAMarginChange) {
   populate(untouched);
   advance(untouched, ids, 0, 8);
 
-  world.setSettings(CollisionSettings{1.5, 0.02, 0.2});  // pulls far pairs in
+  world.setSettings(CollisionSettings{1.5});  // pulls far pairs in
   world.update();
-  writeImpulses(world, 100);
   world.restoreContactState(saved);
   EXPECT_EQ(words(world), before);
   advance(world, ids, 8, 16);
@@ -155,10 +134,9 @@ TEST(CollisionState, AMarkUndoesOneUpdateAndAMarginChangeByASwap) {
   const std::vector<std::uint64_t> before = words(world);
 
   world.markUndoPoint();
-  world.setSettings(CollisionSettings{1.5, 0.02, 0.2});
+  world.setSettings(CollisionSettings{1.5});
   move(world, ids, 8);
   world.update();
-  writeImpulses(world, 100);
   ASSERT_NE(words(world), before);
   EXPECT_TRUE(world.undoToMark());
   EXPECT_EQ(words(world), before);
@@ -226,8 +204,8 @@ TEST(CollisionState, BadStatesAreRefusedByFieldAndChangeNothing) {
   s.contacts.manifolds[0].ownerA = 12345;
   refused(s, "contacts.manifolds[0].owner_a = 12345");
   s = good;
-  s.contacts.manifolds[0].points[0].normalImpulse = -1.0;
-  refused(s, "contacts.manifolds[0].points[0].normal_impulse = -1");
+  s.contacts.manifolds[0].points[0].depth = std::nan("");
+  refused(s, "contacts.manifolds[0].points[0].depth = nan");
   s = good;
   s.contacts.manifolds[0].normal = Vec3(0.0, 2.0, 0.0);
   refused(s, "contacts.manifolds[0].normal");
@@ -235,8 +213,8 @@ TEST(CollisionState, BadStatesAreRefusedByFieldAndChangeNothing) {
   s.contacts.manifolds.push_back(s.contacts.manifolds.front());
   refused(s, "must be sorted");
   s = good;
-  s.contacts.settings.matchAngle = -0.1;
-  refused(s, "settings.match_angle = -0.1");
+  s.contacts.settings.speculativeMargin = -0.1;
+  refused(s, "settings.speculative_margin = -0.1");
   s = good;
   if (s.contacts.candidates.size() >= 2) {
     std::swap(s.contacts.candidates[0], s.contacts.candidates[1]);

@@ -213,7 +213,7 @@ TEST_F(CollisionPairCacheTolerance, ATurnIsMeasuredAtTheShapesFarthestPoint) {
 }
 
 TEST(CollisionPairCache, AZeroMarginTurnsTheCacheOff) {
-  CollisionWorld world(CollisionSettings{0.0, 0.02, 0.2});
+  CollisionWorld world(CollisionSettings{0.0});
   world.add(staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0))));
   world.add(moving(Box{Vec3::Constant(0.5)}, at(Vec3(0.0, 0.499, 0.0))));
   for (int i = 0; i < 3; ++i) {
@@ -274,7 +274,7 @@ TEST_F(CollisionPairCacheTolerance, TheBuildPoseSurvivesARollback) {
   for (std::size_t i = 0; i < first.pointCount; ++i) {
     EXPECT_EQ(first.points[i].position, again.points[i].position);
     EXPECT_EQ(first.points[i].depth, again.points[i].depth);
-    EXPECT_EQ(first.points[i].id, again.points[i].id);
+    EXPECT_EQ(first.points[i].refreshedFrom, again.points[i].refreshedFrom);
   }
   // And through a whole export and import.
   CollisionWorld copy;
@@ -282,24 +282,22 @@ TEST_F(CollisionPairCacheTolerance, TheBuildPoseSurvivesARollback) {
   EXPECT_TRUE(copy.manifolds().at(0).build.valid);
 }
 
-TEST(CollisionPairCache, PersistenceCarriesIdsAndImpulsesThroughReuse) {
+TEST(CollisionPairCache, AReusedManifoldNamesThePointEachOfItsPointsWas) {
   CollisionWorld world;
   const ColliderId a = world.add(staticBox(Vec3(2.0, 0.5, 2.0), at(Vec3(0.0, -0.5, 0.0))));
   const ColliderId b = world.add(moving(Box{Vec3::Constant(0.5)}, at(Vec3(0.0, 0.499, 0.0))));
   world.update();
-  for (ContactPoint& p : world.findManifold(a, b)->contacts()) {
-    p.normalImpulse = 1.0 + p.id;
-  }
+  const Manifold built = *world.findManifold(a, b);
   world.setBodyPose(b, at(Vec3(0.2 * kPairCacheDistance, 0.499, 0.0)));
   world.update();
   ASSERT_EQ(world.pairCacheStats().reused, 1u);
-  EXPECT_EQ(world.persistEvents().size(), 1u);
-  EXPECT_TRUE(world.beginEvents().empty());
   const Manifold& m = *world.findManifold(a, b);
   ASSERT_EQ(m.pointCount, 4u);
-  for (const ContactPoint& p : m.contacts()) {
-    EXPECT_EQ(p.age, 1u);
-    EXPECT_EQ(p.normalImpulse, 1.0 + p.id);
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
+    // Nothing was shed, so each point is the built one in the same place.
+    EXPECT_EQ(m.points[i].refreshedFrom, i);
+    EXPECT_EQ(m.points[i].localA, built.points[i].localA);
+    EXPECT_EQ(m.points[i].localB, built.points[i].localB);
   }
 }
 
@@ -381,8 +379,7 @@ TEST(CollisionPairCache, APairFoundApartIsAskedAgainOnlyOnceItCouldHaveClosedThe
     for (std::size_t k = 0; same && k < m.pointCount; ++k) {
       const ContactPoint& p = m.points[k];
       const ContactPoint& q = n.points[k];
-      same = p.localA == q.localA && p.localB == q.localB && p.depth == q.depth && p.id == q.id &&
-             p.age == q.age;
+      same = p.localA == q.localA && p.localB == q.localB && p.depth == q.depth;
     }
     if (!same) {
       return ::testing::AssertionFailure()

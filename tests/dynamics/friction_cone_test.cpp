@@ -198,10 +198,10 @@ TEST(FrictionCone, ABoxOnADiagonalSlopeSlidesDownTheFallLineAtTheCoulombAccelera
 // impulses (re-projected onto its tangent basis when the normal turns), so an impulse outside
 // the cone would be applied again before anything clamps it.
 void expectStoredFrictionInsideTheCone(const World& world, const std::string& where) {
-  for (const collision::Manifold& m : world.contacts()) {
+  for (const ManifoldMemory& m : world.contactCache().memories()) {
     const double mu = std::sqrt(world.body(world.bodyOf(m.ownerA)).friction() *
                                 world.body(world.bodyOf(m.ownerB)).friction());
-    for (const collision::ContactPoint& p : m.contacts()) {
+    for (const PointMemory& p : m.contacts()) {
       const double friction = std::hypot(p.tangentImpulse[0], p.tangentImpulse[1]);
       EXPECT_LE(friction, mu * p.normalImpulse * (1.0 + 1e-12) + 1e-15) << where;
     }

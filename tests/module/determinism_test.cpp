@@ -87,17 +87,21 @@ std::vector<double> runSceneWithRecreate(const Scene& scene) {
 // as well as the bodies it moves.
 std::vector<double> contactState(const World& world) {
   std::vector<double> out;
-  for (const collision::Manifold& m : world.contacts()) {
+  const std::span<const ManifoldMemory> memories = world.contactCache().memories();
+  for (std::size_t k = 0; k < world.contacts().size(); ++k) {
+    const collision::Manifold& m = world.contacts()[k];
     out.push_back(static_cast<double>(m.a));
     out.push_back(static_cast<double>(m.b));
     out.insert(out.end(), m.normal.data(), m.normal.data() + 3);
-    for (const collision::ContactPoint& p : m.contacts()) {
+    for (std::size_t i = 0; i < m.pointCount; ++i) {
+      const collision::ContactPoint& p = m.points[i];
+      const PointMemory& kept = memories[k].points[i];
       out.insert(out.end(), p.position.data(), p.position.data() + 3);
       out.push_back(p.depth);
-      out.push_back(static_cast<double>(p.id));
-      out.push_back(p.normalImpulse);
-      out.push_back(p.tangentImpulse[0]);
-      out.push_back(p.tangentImpulse[1]);
+      out.push_back(static_cast<double>(kept.id));
+      out.push_back(kept.normalImpulse);
+      out.push_back(kept.tangentImpulse[0]);
+      out.push_back(kept.tangentImpulse[1]);
     }
   }
   return out;

@@ -37,25 +37,31 @@ std::vector<std::uint64_t> contactState(const World& world) {
   auto vec = [&](const Vec3& v) {
     for (int i = 0; i < 3; ++i) real(v[i]);
   };
-  for (const collision::Manifold& m : world.contacts()) {
+  const ContactCache& cache = world.contactCache();
+  for (std::size_t k = 0; k < world.contacts().size(); ++k) {
+    const collision::Manifold& m = world.contacts()[k];
     out.insert(out.end(), {m.a, m.b, m.ownerA, m.ownerB, m.pointCount});
     vec(m.normal);
     vec(m.tangent1);
     vec(m.tangent2);
-    for (const collision::ContactPoint& p : m.contacts()) {
+    for (std::size_t i = 0; i < m.pointCount; ++i) {
+      const collision::ContactPoint& p = m.points[i];
+      const PointMemory& kept = cache.memories()[k].points[i];
       vec(p.position);
       vec(p.localA);
       vec(p.localB);
       real(p.depth);
-      out.insert(out.end(), {p.id, p.age});
-      real(p.normalImpulse);
-      real(p.tangentImpulse[0]);
-      real(p.tangentImpulse[1]);
+      out.insert(out.end(), {kept.id, kept.age});
+      real(kept.normalImpulse);
+      real(kept.tangentImpulse[0]);
+      real(kept.tangentImpulse[1]);
+      real(kept.drift[0]);
+      real(kept.drift[1]);
     }
   }
   const collision::CollisionWorld& c = world.collisionWorld();
   for (const auto* list :
-       {&c.candidatePairs(), &c.beginEvents(), &c.persistEvents(), &c.endEvents()}) {
+       {&c.candidatePairs(), &cache.beginEvents(), &cache.persistEvents(), &cache.endEvents()}) {
     out.push_back(list->size());
     for (const collision::ContactPair& p : *list)
       out.insert(out.end(), {p.a, p.b, p.ownerA, p.ownerB});
@@ -164,9 +170,8 @@ TEST(ModuleSnapshot, WarmStartImpulsesAndAgesAreRestored) {
   restoreSnapshot(restored, saveSnapshot(*world));
   ASSERT_FALSE(world->contacts().empty());
   bool warm = false;
-  for (const collision::Manifold& m : restored.contacts()) {
-    for (const collision::ContactPoint& p : m.contacts())
-      warm = warm || (p.normalImpulse > 0.0 && p.age > 0);
+  for (const ManifoldMemory& m : restored.contactCache().memories()) {
+    for (const PointMemory& p : m.contacts()) warm = warm || (p.normalImpulse > 0.0 && p.age > 0);
   }
   EXPECT_TRUE(warm) << "the resting box's points should carry impulses from earlier steps";
   EXPECT_TRUE(sameWorld(restored, *world));

@@ -4,6 +4,7 @@
 #include "tumble/body.h"
 #include "tumble/body_id.h"
 #include "tumble/collision/shape.h"
+#include "tumble/contact_cache.h"
 #include "tumble/error.h"
 #include "tumble/integrators.h"
 #include "tumble/mass_properties.h"

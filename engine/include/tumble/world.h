@@ -11,6 +11,7 @@
 #include "tumble/body.h"
 #include "tumble/body_id.h"
 #include "tumble/collision/collision_world.h"
+#include "tumble/contact_cache.h"
 #include "tumble/error.h"
 #include "tumble/world_settings.h"
 
@@ -134,6 +135,9 @@ public:
   /// Contact manifolds found at the start of the last step (or by `updateContacts`), sorted by
   /// collider pair. Each names its bodies through `bodyOf(manifold.ownerA)` and `ownerB`.
   std::span<const collision::Manifold> contacts() const { return collision_.manifolds(); }
+  /// What persists of the contacts: `memories()[k]` holds manifold k's point ids and ages and the
+  /// impulses (N s) the last step's solver accumulated at its points; and the raw event lists.
+  const ContactCache& contactCache() const { return contactCache_; }
   /// The body a manifold's or ray hit's `owner` field refers to.
   static BodyId bodyOf(std::uint64_t owner);
   /// Runs collision detection for the current poses without stepping (the step does it itself).
@@ -248,7 +252,9 @@ private:
   std::vector<std::uint32_t> freeSlots_;
   std::size_t liveBodies_ = 0;
   std::vector<MotionState> savedMotion_;
+  ContactCache contactCache_;              // point ids, impulses and events of the manifolds
   collision::ContactState savedContacts_;  // what a refused step puts back; capacity reused
+  ContactCacheState savedCache_;           // the same, of the contact cache
   std::vector<Body*> bodyBySlot_;
   std::vector<std::uint32_t> islandParent_;  // union-find over slots, rebuilt every step
   std::vector<char> freeBody_;  // per slot, from markFreeBodies: skips the substeps this step

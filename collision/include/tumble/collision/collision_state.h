@@ -23,17 +23,12 @@ struct CollisionSettings {
   /// m. Pairs closer than this are reported with negative depth so that a solver can stop a fast
   /// body before it passes through a thin one; manifolds separating further are dropped.
   double speculativeMargin = 0.02;
-  /// m. A new point inherits an old point's id and impulses when both its anchors lie this close
-  /// to the old point's anchors (in the body frames).
-  double matchDistance = 0.02;
-  /// rad. Points are only matched while the manifold normal turned less than this since last step.
-  double matchAngle = 0.2;
 
   /// Every field equal.
   friend bool operator==(const CollisionSettings&, const CollisionSettings&) = default;
 };
 
-/// A pair of colliders named in a begin, persist or end event; a < b.
+/// A pair of colliders (a candidate pair, or one an engine names in its contact events); a < b.
 struct ContactPair {
   ColliderId a = 0;          ///< the lower collider id
   ColliderId b = 0;          ///< the higher collider id
@@ -43,15 +38,12 @@ struct ContactPair {
   auto operator<=>(const ContactPair&) const = default;
 };
 
-/// What one update() changes: the manifolds with their point ids, ages and accumulated impulses,
-/// the candidate pairs and the events, plus the settings (the engine's margin changes per step).
+/// What one update() changes: the manifolds (with the poses they were built at, which the pair
+/// cache reads) and the candidate pairs, plus the settings.
 struct ContactState {
-  CollisionSettings settings;              ///< m and rad, as CollisionWorld::settings()
-  std::vector<Manifold> manifolds;         ///< sorted by (a, b), as CollisionWorld::manifolds()
-  std::vector<ContactPair> candidates;     ///< as CollisionWorld::candidatePairs()
-  std::vector<ContactPair> beginEvents;    ///< as CollisionWorld::beginEvents()
-  std::vector<ContactPair> persistEvents;  ///< as CollisionWorld::persistEvents()
-  std::vector<ContactPair> endEvents;      ///< as CollisionWorld::endEvents()
+  CollisionSettings settings;           ///< m, as CollisionWorld::settings()
+  std::vector<Manifold> manifolds;      ///< sorted by (a, b), as CollisionWorld::manifolds()
+  std::vector<ContactPair> candidates;  ///< as CollisionWorld::candidatePairs()
 };
 
 /// One collider, with the pose it was last given.
@@ -72,13 +64,13 @@ struct ColliderRecord {
 struct CollisionState {
   ColliderId nextId = 1;                  ///< every id below it has been issued, none at or above
   std::vector<ColliderRecord> colliders;  ///< ascending id, each id once
-  ContactState contacts;                  ///< manifolds, candidates, events and settings
+  ContactState contacts;                  ///< manifolds, candidates and settings
 };
 
 /// Throws tumble::Error naming the field (e.g. "colliders[2].shape.cone.radius = -1: ...") for
 /// a state that CollisionWorld::importState would refuse: ids out of order or at or past next_id,
 /// a shape or pose out of range, manifolds and pair lists unsorted or naming a collider's owner
-/// wrongly, non-finite or negative contact values.
+/// wrongly, non-finite contact values.
 void validate(const CollisionState& state);
 
 }  // namespace tumble::collision

@@ -5,9 +5,10 @@
 //     broadphase (kept fat-box pairs)        -> candidate pairs sorted by id
 //     pair cache (a pair that hardly moved)  -> last step's points refreshed from their anchors
 //     narrowphase (FCL normal and depth)     -> features clipped into <= 4 points
-//     persistence (match to last step)       -> ids and impulses carried, events recorded
 //
-// then read manifolds() (and write impulses back into them) and the event arrays.
+// then read manifolds(). What persists of a contact from step to step (point ids, impulses,
+// events) is the caller's: a refreshed point names the point it was (ContactPoint::refreshedFrom),
+// and a built one is matched by its anchors.
 
 #include <algorithm>
 #include <cstdint>
@@ -103,7 +104,7 @@ public:
   CollisionWorld(const CollisionWorld&) = delete;             ///< owns FCL objects: not copyable
   CollisionWorld& operator=(const CollisionWorld&) = delete;  ///< owns FCL objects: not copyable
 
-  /// The margin (m) and matching tolerances (m, rad) in use.
+  /// The margin (m) in use.
   const CollisionSettings& settings() const { return settings_; }
   /// Throws tumble::Error naming the field on a negative or non-finite value.
   void setSettings(const CollisionSettings& settings);
@@ -136,7 +137,7 @@ public:
   /// The collider's world AABB (not inflated by the margin).
   Aabb worldAabb(ColliderId id) const;
 
-  /// Broadphase, narrowphase, manifolds, persistence and events for the current poses, within
+  /// Broadphase, narrowphase and manifolds for the current poses, within
   /// pairBudget(colliderCount()) and manifoldBudget(colliderCount()).
   void update();
   /// Which budgets the last update() reached.
@@ -144,21 +145,13 @@ public:
   /// How many of the last update()'s manifolds were reused rather than built.
   const PairCacheStats& pairCacheStats() const { return cacheStats_; }
 
-  /// Sorted by (a, b). The solver may write the impulses of the points back.
+  /// Sorted by (a, b).
   const std::vector<Manifold>& manifolds() const { return manifolds_; }
-  /// The same manifolds, for the solver to store its accumulated impulses (N s) in.
-  std::vector<Manifold>& manifolds() { return manifolds_; }
   /// The manifold for the pair, or null; a and b in either order.
-  Manifold* findManifold(ColliderId a, ColliderId b);
+  const Manifold* findManifold(ColliderId a, ColliderId b) const;
 
   /// The pairs whose margin-inflated AABBs overlap after filtering, sorted, from the last update().
   const std::vector<ContactPair>& candidatePairs() const { return candidates_; }
-  /// Pairs whose manifold started, went on, or ended in the last update(), each sorted.
-  const std::vector<ContactPair>& beginEvents() const { return begin_; }
-  /// Pairs whose manifold went on through the last update(), sorted.
-  const std::vector<ContactPair>& persistEvents() const { return persist_; }
-  /// Pairs whose manifold ended in the last update() (separated or removed), sorted.
-  const std::vector<ContactPair>& endEvents() const { return end_; }
 
   /// The nearest hit within maxDistance among colliders whose group shares a bit with `mask`.
   /// Throws on a non-finite origin or a zero or non-finite direction or distance.
@@ -168,18 +161,17 @@ public:
   /// Copies what update() and setSettings() change into `out`, reusing its capacity, so that a
   /// refused step can be undone with restoreContactState().
   void saveContactState(ContactState& out) const;
-  /// Puts back a state from saveContactState(): manifolds (ids, ages, impulses), candidates,
-  /// events and settings. Throws tumble::Error naming the field, world unchanged, if it is
-  /// inconsistent (unsorted pairs, a collider id never issued, non-finite values).
+  /// Puts back a state from saveContactState(): manifolds, candidates and settings. Throws
+  /// tumble::Error naming the field, world unchanged, if it is inconsistent (unsorted pairs, a
+  /// collider id never issued, non-finite values).
   void restoreContactState(const ContactState& state);
 
   /// Starts what undoToMark() can take back: the contact state as it is now, and the settings.
   void markUndoPoint();
-  /// Puts back the contact state of markUndoPoint() (manifolds with their impulses, candidates,
-  /// events, settings) by swapping back the rooms the one update() since then replaced, without a
-  /// copy or a check; true. False, changing nothing, once more than one update() has run since:
-  /// only one is kept. An update() that threw counts for none, since it replaces nothing until
-  /// it is done.
+  /// Puts back the contact state of markUndoPoint() (manifolds, candidates, settings) by swapping
+  /// back the rooms the one update() since then replaced, without a copy or a check; true. False,
+  /// changing nothing, once more than one update() has run since: only one is kept. An update()
+  /// that threw counts for none, since it replaces nothing until it is done.
   bool undoToMark();
 
   /// The whole world as values: colliders with their poses, the next id, the contact state.
@@ -196,7 +188,6 @@ private:
   std::unique_ptr<Impl> impl_;
   std::vector<ContactPair> candidates_;
   std::vector<Manifold> manifolds_;
-  std::vector<ContactPair> begin_, persist_, end_;
   UpdateBudget budget_;
   PairCacheStats cacheStats_;
 };

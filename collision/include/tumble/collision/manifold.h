@@ -1,6 +1,6 @@
 #pragma once
-// Contact manifolds: what the narrowphase reports for one pair of colliders and what the solver
-// reads and writes back.
+// Contact manifolds: what the narrowphase reports for one pair of colliders. Geometry only: what
+// persists of a contact from step to step (point ids, impulses) is the engine's.
 
 #include <array>
 #include <cstddef>
@@ -17,21 +17,19 @@ using ColliderId = std::uint32_t;
 /// Points a manifold keeps at most: enough to support a face, reduced to the largest area.
 inline constexpr std::size_t kMaxManifoldPoints = 4;
 
-/// One point of contact, with what persists of it from step to step.
+/// Marks a point the narrowphase found, as opposed to one the pair cache carried over.
+inline constexpr std::uint8_t kNotRefreshed = 0xFF;
+
+/// One point of contact: where the two surfaces meet, and how deep.
 struct ContactPoint {
   Vec3 position = Vec3::Zero();  ///< m, world, midway between the two surfaces
   Vec3 localA = Vec3::Zero();    ///< m, the point on A's surface in A's body frame
   Vec3 localB = Vec3::Zero();    ///< m, the point on B's surface in B's body frame
   double depth = 0.0;            ///< m, > 0 overlapping, < 0 a speculative gap of -depth
-  std::uint32_t id = 0;          ///< stable while the point persists; unique within its manifold
-  std::uint32_t age = 0;         ///< updates this point has been matched in a row (0 = new)
-
-  // Accumulated impulses the solver writes back after a step and reads to warm start the next.
-  double normalImpulse = 0.0;              ///< N s, along the manifold normal
-  std::array<double, 2> tangentImpulse{};  ///< N s, along tangent1 and tangent2
-  /// m, along tangent1 and tangent2: how far the two surfaces have slipped at the point while
-  /// its friction held (zero once it slides), for the solver to pull back.
-  std::array<double, 2> drift{};
+  /// For a point the pair cache refreshed from its anchors, its index among the points of the
+  /// pair's manifold of the previous update (the same pair of material points); kNotRefreshed for
+  /// a point the narrowphase found, which a caller that keeps state per point must match itself.
+  std::uint8_t refreshedFrom = kNotRefreshed;
 };
 
 /// Where the narrowphase last built a manifold. While the two colliders keep nearly this relative
@@ -51,14 +49,14 @@ struct Manifold {
   std::uint64_t ownerA = 0;     ///< the engine's opaque body handle of a
   std::uint64_t ownerB = 0;     ///< the engine's opaque body handle of b
   Vec3 normal = Vec3::UnitY();  ///< unit, world, from A to B
-  /// A fixed function of the normal; tangent impulses are re-projected when the normal turns.
+  /// A fixed function of the normal, so that a manifold whose normal stays keeps its tangents.
   Vec3 tangent1 = Vec3::UnitZ();
   Vec3 tangent2 = Vec3::UnitX();  ///< unit, world, perpendicular to the normal and tangent1
   std::array<ContactPoint, kMaxManifoldPoints> points{};  ///< the first pointCount are in use
   std::size_t pointCount = 0;                             ///< 0 to kMaxManifoldPoints
   ManifoldBuild build;  ///< the pose its points were found at, for reusing them
 
-  /// The points in use, writable (the solver stores impulses in them).
+  /// The points in use, writable.
   std::span<ContactPoint> contacts() { return {points.data(), pointCount}; }
   /// The points in use.
   std::span<const ContactPoint> contacts() const { return {points.data(), pointCount}; }
