@@ -76,8 +76,8 @@ void matchPoints(const ManifoldMemory& previous, ManifoldMemory& fresh) {
   }
 }
 
-// The memory of a manifold, with no impulses yet: ids in point order, as for a new pair.
-void startMemory(const Manifold& m, ManifoldMemory& out) {
+// What the memory keeps of the manifold itself: its pair, frame and anchors.
+void takeGeometry(const Manifold& m, ManifoldMemory& out) {
   out.a = m.a;
   out.b = m.b;
   out.ownerA = m.ownerA;
@@ -87,23 +87,34 @@ void startMemory(const Manifold& m, ManifoldMemory& out) {
   out.tangent2 = m.tangent2;
   out.pointCount = m.pointCount;
   for (std::size_t i = 0; i < m.pointCount; ++i) {
+    out.points[i].localA = m.points[i].localA;
+    out.points[i].localB = m.points[i].localB;
+  }
+}
+
+// The memory of a manifold, with no impulses yet: ids in point order, as for a new pair.
+void startMemory(const Manifold& m, ManifoldMemory& out) {
+  takeGeometry(m, out);
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
     PointMemory& p = out.points[i];
-    p = PointMemory{};
-    p.localA = m.points[i].localA;
-    p.localB = m.points[i].localB;
     p.id = static_cast<std::uint32_t>(i);
+    p.age = 0;
+    p.normalImpulse = 0.0;
+    p.tangentImpulse = {0.0, 0.0};
+    p.drift = {0.0, 0.0};
   }
 }
 
 // A manifold of a pair that was in contact: the pair cache's points are their old selves, and
 // only the narrowphase's need matching.
 void continueMemory(const ManifoldMemory& previous, const Manifold& m, ManifoldMemory& out) {
-  startMemory(m, out);
   const bool refreshed = m.pointCount > 0 && m.points[0].refreshedFrom != collision::kNotRefreshed;
   if (!refreshed) {
+    startMemory(m, out);
     matchPoints(previous, out);
     return;
   }
+  takeGeometry(m, out);
   for (std::size_t i = 0; i < m.pointCount; ++i) {
     TUMBLE_ASSERT(m.points[i].refreshedFrom < previous.pointCount);
     carryPoint(previous, previous.points[m.points[i].refreshedFrom], out, out.points[i]);

@@ -123,11 +123,11 @@ void World::step(double dt) {
   const auto undo = [&] {
     restoreMotion();
     if (collidersMoved) syncColliderPoses();
-    // The two are updated together (updateContacts), so both keep the same one update.
-    const bool swappedBack = collision_.undoToMark();
-    const bool cacheSwappedBack = contactCache_.undoToMark();
-    TUMBLE_ASSERT(swappedBack == cacheSwappedBack);
-    if (!swappedBack) {
+    // The two are updated together (updateContacts), so each keeps the one update of a step in
+    // one piece; an update that threw counts for neither, or for the collision world alone.
+    const bool collisionBack = collision_.undoToMark();
+    const bool cacheBack = contactCache_.undoToMark();
+    if (!collisionBack || !cacheBack) {
       TUMBLE_ASSERT(pieces > 1);  // only a step in pieces updates more than once
       collision_.restoreContactState(savedContacts_);
       contactCache_.restore(savedCache_);
