@@ -620,7 +620,7 @@ void ImpulseSolver::warmStart() {
 }
 
 void ImpulseSolver::warmStartConstraint(Constraint& c) {
-  // The angular rows start each step from zero (they are not stored in the manifold) and are
+  // The angular rows start each step from zero (they are not stored in the memories) and are
   // carried from substep to substep within it; without resistance they stay zero, and applying
   // nothing is skipped.
   if (c.spinImpulse != 0.0 || c.rollingImpulse[0] != 0.0 || c.rollingImpulse[1] != 0.0) {
