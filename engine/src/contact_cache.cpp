@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "tumble/error.h"
-#include "tumble/internal/assert.h"
 #include "tumble/internal/capacity.h"
 #include "tumble/internal/validation.h"
 
@@ -108,7 +107,11 @@ void startMemory(const Manifold& m, ManifoldMemory& out) {
 // A manifold of a pair that was in contact: the pair cache's points are their old selves, and
 // only the narrowphase's need matching.
 void continueMemory(const ManifoldMemory& previous, const Manifold& m, ManifoldMemory& out) {
-  const bool refreshed = m.pointCount > 0 && m.points[0].refreshedFrom != collision::kNotRefreshed;
+  // The collision world refreshes a manifold whole; one that names no point of the previous
+  // memory (a manifold made by hand) is matched instead.
+  bool refreshed = m.pointCount > 0;
+  for (std::size_t i = 0; i < m.pointCount; ++i)
+    refreshed = refreshed && m.points[i].refreshedFrom < previous.pointCount;
   if (!refreshed) {
     startMemory(m, out);
     matchPoints(previous, out);
@@ -116,7 +119,6 @@ void continueMemory(const ManifoldMemory& previous, const Manifold& m, ManifoldM
   }
   takeGeometry(m, out);
   for (std::size_t i = 0; i < m.pointCount; ++i) {
-    TUMBLE_ASSERT(m.points[i].refreshedFrom < previous.pointCount);
     carryPoint(previous, previous.points[m.points[i].refreshedFrom], out, out.points[i]);
   }
 }

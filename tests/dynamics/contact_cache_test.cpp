@@ -186,6 +186,18 @@ TEST(ContactCache, BuiltPointsMatchWithinTheMatchDistanceAndAngle) {
   }
 }
 
+TEST(ContactCache, APointNamingNoEarlierPointIsMatchedInstead) {
+  ContactCache cache;
+  const Manifold before = builtManifold(0.0, 0.0);
+  cache.update(std::span(&before, 1));
+  cache.memories()[0].points[0].normalImpulse = 3.0;
+  Manifold after = builtManifold(0.0, 0.001);
+  after.points[0].refreshedFrom = 3;  // the previous manifold had one point
+  cache.update(std::span(&after, 1));
+  EXPECT_EQ(cache.memories()[0].points[0].age, 1u);
+  EXPECT_EQ(cache.memories()[0].points[0].normalImpulse, 3.0);
+}
+
 TEST(ContactCache, EventsBeginPersistAndEnd) {
   Contacts contacts;
   const ColliderId g = contacts.world.add(ground());
