@@ -187,11 +187,20 @@ bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
     fatPairsValid_ = gridPairs(true, limit, fatPairs_);
   }
   if (fatPairsValid_) {
+    // Every kept pair is written and only the overlapping ones are counted: in a resting pile
+    // about half the kept pairs overlap, a branch on each that the processor could not foresee.
+    out.resize(fatPairs_.size());
+    std::size_t found = 0;
     for (const FatPair& f : fatPairs_) {
-      if (boxes_[f.proxyA].overlaps(boxes_[f.proxyB])) {
-        out.push_back({f.a, f.b, proxies_[f.proxyA].collider, proxies_[f.proxyB].collider});
-      }
+      const Aabb& x = boxes_[f.proxyA];
+      const Aabb& y = boxes_[f.proxyB];
+      const bool overlap = (x.min.x() <= y.max.x()) & (y.min.x() <= x.max.x()) &
+                           (x.min.y() <= y.max.y()) & (y.min.y() <= x.max.y()) &
+                           (x.min.z() <= y.max.z()) & (y.min.z() <= x.max.z());
+      out[found] = {f.a, f.b, proxies_[f.proxyA].collider, proxies_[f.proxyB].collider};
+      found += overlap ? 1 : 0;
     }
+    out.resize(found);
     // The fat pairs number at most `limit`, so the given ones do too.
     return false;
   }
