@@ -107,11 +107,16 @@ void startMemory(const Manifold& m, ManifoldMemory& out) {
 // A manifold of a pair that was in contact: the pair cache's points are their old selves, and
 // only the narrowphase's need matching.
 void continueMemory(const ManifoldMemory& previous, const Manifold& m, ManifoldMemory& out) {
-  // The collision world refreshes a manifold whole; one that names no point of the previous
-  // memory (a manifold made by hand) is matched instead.
+  // The collision world refreshes a manifold whole, each old point at most once; one whose points
+  // do not each name a point of the previous memory of their own (a manifold made by hand) is
+  // matched instead.
   bool refreshed = m.pointCount > 0;
-  for (std::size_t i = 0; i < m.pointCount; ++i)
-    refreshed = refreshed && m.points[i].refreshedFrom < previous.pointCount;
+  unsigned named = 0;  // a bit per previous point
+  for (std::size_t i = 0; i < m.pointCount; ++i) {
+    const unsigned from = m.points[i].refreshedFrom;
+    refreshed = refreshed && from < previous.pointCount && (named & (1u << from)) == 0;
+    if (refreshed) named |= 1u << from;
+  }
   if (!refreshed) {
     startMemory(m, out);
     matchPoints(previous, out);

@@ -196,6 +196,19 @@ TEST(ContactCache, APointNamingNoEarlierPointIsMatchedInstead) {
   cache.update(std::span(&after, 1));
   EXPECT_EQ(cache.memories()[0].points[0].age, 1u);
   EXPECT_EQ(cache.memories()[0].points[0].normalImpulse, 3.0);
+
+  // Two points naming the same earlier point: matched, so that ids stay unique.
+  Manifold twice = builtManifold(0.0, 0.0);
+  twice.pointCount = 2;
+  twice.points[1] = twice.points[0];
+  twice.points[1].localA.x() += 0.5;
+  twice.points[1].localB.x() += 0.5;
+  twice.points[0].refreshedFrom = twice.points[1].refreshedFrom = 0;
+  cache.update(std::span(&twice, 1));
+  const ManifoldMemory& m = cache.memories()[0];
+  EXPECT_NE(m.points[0].id, m.points[1].id);
+  EXPECT_EQ(m.points[0].age, 2u) << "the point at the old anchors is the old point";
+  EXPECT_EQ(m.points[1].age, 0u) << "the other is new";
 }
 
 TEST(ContactCache, EventsBeginPersistAndEnd) {
