@@ -16,10 +16,6 @@ namespace {
 
 using OwnerOf = std::function<const std::uint64_t*(ColliderId)>;
 
-std::string indexed(const std::string& list, std::size_t i) {
-  return list + "[" + std::to_string(i) + "]";
-}
-
 void requireUnitVector(const Vec3& v, const std::string& field) {
   detail::requireFinite(v, field);
   if (!(std::abs(v.norm() - 1.0) <= 1e-6)) {
@@ -67,7 +63,7 @@ void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
   }
   for (std::size_t i = 0; i < m.pointCount; ++i) {
     const ContactPoint& p = m.points[i];
-    const std::string at = indexed(field + ".points", i);
+    const std::string at = detail::indexedField(field + ".points", i);
     detail::requireFinite(p.position, at + ".position");
     detail::requireFinite(p.localA, at + ".local_a");
     detail::requireFinite(p.localB, at + ".local_b");
@@ -75,27 +71,10 @@ void checkManifold(const Manifold& m, ColliderId nextId, const OwnerOf& ownerOf,
   }
 }
 
-// Candidate pairs may name colliders removed since, so they are checked for order only.
-void checkPairList(const std::vector<ContactPair>& pairs, const std::string& field) {
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ContactPair& p = pairs[i];
-    if (p.a == 0 || !(p.a < p.b)) {
-      tumble::detail::throwField(indexed(field, i) + ".a, .b",
-                                 std::to_string(p.a) + ", " + std::to_string(p.b),
-                                 "must satisfy 0 < a < b");
-    }
-    if (i > 0 && !(std::pair(pairs[i - 1].a, pairs[i - 1].b) < std::pair(p.a, p.b))) {
-      tumble::detail::throwField(indexed(field, i) + ".a, .b",
-                                 std::to_string(p.a) + ", " + std::to_string(p.b),
-                                 "pairs must be sorted by (a, b), each once");
-    }
-  }
-}
-
 void checkContactState(const ContactState& state, ColliderId nextId, const OwnerOf& ownerOf) {
   detail::checkSettings(state.settings);
   for (std::size_t i = 0; i < state.manifolds.size(); ++i) {
-    const std::string field = indexed("contacts.manifolds", i);
+    const std::string field = detail::indexedField("contacts.manifolds", i);
     checkManifold(state.manifolds[i], nextId, ownerOf, field);
     if (i > 0) {
       const Manifold& before = state.manifolds[i - 1];
@@ -107,7 +86,7 @@ void checkContactState(const ContactState& state, ColliderId nextId, const Owner
       }
     }
   }
-  checkPairList(state.candidates, "contacts.candidates");
+  detail::requireSortedPairs(state.candidates, "contacts.candidates");
 }
 
 }  // namespace
@@ -149,7 +128,7 @@ void validate(const CollisionState& state) {
   }
   for (std::size_t i = 0; i < state.colliders.size(); ++i) {
     const ColliderRecord& c = state.colliders[i];
-    const std::string field = indexed("colliders", i);
+    const std::string field = detail::indexedField("colliders", i);
     if (c.id == 0 || c.id >= state.nextId || (i > 0 && !(state.colliders[i - 1].id < c.id))) {
       tumble::detail::throwField(field + ".id", c.id,
                                  "ids must ascend, each once, from 1 to below next_id = " +

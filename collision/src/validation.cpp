@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "tumble/error.h"
 
@@ -195,6 +196,24 @@ std::string quotedForMessage(std::string_view text) {
     --cut;
   }
   return '"' + escaped(text.substr(0, cut), true) + "\"...";
+}
+
+std::string indexedField(std::string_view list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "]";
+}
+
+void requireSortedPairs(std::span<const ContactPair> pairs, std::string_view list) {
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ContactPair& p = pairs[i];
+    const std::string ids = std::to_string(p.a) + ", " + std::to_string(p.b);
+    if (p.a == 0 || !(p.a < p.b)) {
+      tumble::detail::throwField(indexedField(list, i) + ".a, .b", ids, "must satisfy 0 < a < b");
+    }
+    if (i > 0 && !(std::pair(pairs[i - 1].a, pairs[i - 1].b) < std::pair(p.a, p.b))) {
+      tumble::detail::throwField(indexedField(list, i) + ".a, .b", ids,
+                                 "pairs must be sorted by (a, b), each once");
+    }
+  }
 }
 
 }  // namespace tumble::collision::detail

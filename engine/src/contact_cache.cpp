@@ -130,26 +130,6 @@ void continueMemory(const ManifoldMemory& previous, const Manifold& m, ManifoldM
 
 ContactPair eventOf(const ManifoldMemory& m) { return {m.a, m.b, m.ownerA, m.ownerB}; }
 
-std::string indexed(const std::string& list, std::size_t i) {
-  return list + "[" + std::to_string(i) + "]";
-}
-
-void checkPairList(const std::vector<ContactPair>& pairs, const std::string& field) {
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ContactPair& p = pairs[i];
-    if (p.a == 0 || !(p.a < p.b)) {
-      detail::throwField(indexed(field, i) + ".a, .b",
-                         std::to_string(p.a) + ", " + std::to_string(p.b),
-                         "must satisfy 0 < a < b");
-    }
-    if (i > 0 && !(std::pair(pairs[i - 1].a, pairs[i - 1].b) < std::pair(p.a, p.b))) {
-      detail::throwField(indexed(field, i) + ".a, .b",
-                         std::to_string(p.a) + ", " + std::to_string(p.b),
-                         "pairs must be sorted by (a, b), each once");
-    }
-  }
-}
-
 }  // namespace
 
 void ContactCache::update(std::span<const Manifold> manifolds) {
@@ -221,7 +201,7 @@ void validate(const ContactCacheState& state, std::span<const Manifold> manifold
   for (std::size_t i = 0; i < manifolds.size(); ++i) {
     const ManifoldMemory& memory = state.memories[i];
     const Manifold& m = manifolds[i];
-    const std::string field = indexed("contacts.manifolds", i);
+    const std::string field = collision::detail::indexedField("contacts.manifolds", i);
     if (memory.a != m.a || memory.b != m.b || memory.ownerA != m.ownerA ||
         memory.ownerB != m.ownerB || memory.pointCount != m.pointCount ||
         memory.normal != m.normal || memory.tangent1 != m.tangent1 ||
@@ -231,7 +211,7 @@ void validate(const ContactCacheState& state, std::span<const Manifold> manifold
     }
     for (std::size_t k = 0; k < memory.pointCount; ++k) {
       const PointMemory& p = memory.points[k];
-      const std::string at = indexed(field + ".points", k);
+      const std::string at = collision::detail::indexedField(field + ".points", k);
       if (p.localA != m.points[k].localA || p.localB != m.points[k].localB) {
         detail::throwField(at + ".local_a, .local_b", k, "differ from the manifold's anchors");
       }
@@ -247,9 +227,9 @@ void validate(const ContactCacheState& state, std::span<const Manifold> manifold
       }
     }
   }
-  checkPairList(state.beginEvents, "contacts.begin_events");
-  checkPairList(state.persistEvents, "contacts.persist_events");
-  checkPairList(state.endEvents, "contacts.end_events");
+  collision::detail::requireSortedPairs(state.beginEvents, "contacts.begin_events");
+  collision::detail::requireSortedPairs(state.persistEvents, "contacts.persist_events");
+  collision::detail::requireSortedPairs(state.endEvents, "contacts.end_events");
 }
 
 }  // namespace tumble

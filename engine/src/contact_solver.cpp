@@ -1068,10 +1068,12 @@ void ImpulseSolver::solveCentre(Constraint& c, const Motion& motion, double inve
 }
 
 void ImpulseSolver::storeImpulses() {
+  static const Motion kNoMotion{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
   const bool anchored = settings_.contactSolver == ContactSolver::SoftStep;
   if (anchored) measureMotionIfMoved();
   for (Constraint& c : constraints_) {
-    const Motion motion = motionSincePrepare(c);
+    // The drift is the soft step's alone, and only it measures the motion for it.
+    const Motion motion = anchored ? motionSincePrepare(c) : kNoMotion;
     for (std::size_t i = 0; i < c.pointCount; ++i) {
       PointMemory& cp = c.memory->points[i];
       const Accumulated sum = accumulated(c, i);

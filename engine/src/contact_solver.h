@@ -77,7 +77,7 @@ private:
     double frictionMass = 0.0;  // kg, shared by both tangent rows (see frictionMass())
     double normalImpulse = 0.0, tangentImpulse[2] = {0.0, 0.0};
     double pushImpulse = 0.0;            // N s, of the split impulse, this substep only
-    double drift[2] = {0.0, 0.0};        // m, collision::ContactPoint::drift at prepare
+    double drift[2] = {0.0, 0.0};        // m, PointMemory::drift at prepare
     double anchorSpeed[2] = {0.0, 0.0};  // m/s, the tangent speed that pulls the drift back
     // the manifold's; between moving bodies stiffened for the point's load
     Softness softness;
@@ -142,7 +142,6 @@ private:
   /// Torques that resist spin about the normal and rolling about the tangents, each bounded by
   /// its lever arm times the manifold's normal load, like Coulomb friction.
   static void solveRollingAndSpin(Constraint& c);
-  /// Coulomb friction at one point, the tangent impulse bounded as a vector by mu J_n.
   /// The velocity bias and softness of a normal row at `separation` (m): speculative closing,
   /// soft push-out, or Baumgarte beyond the slop, depending on the variant and `useBias`.
   struct NormalTarget {
@@ -168,7 +167,8 @@ private:
   /// How far the surfaces have slipped at `p` along tangent `t`: its slip at prepare, and what
   /// the bodies' motion since has added (to first order, as currentSeparation).
   static double currentDrift(const Constraint& c, const Point& p, const Motion& motion, int t);
-  /// Coulomb friction at `p`; `anchored` also pulls its drift back (the soft step's biased pass).
+  /// Coulomb friction at `p`, the tangent impulse bounded as a vector by mu J_n; `anchored` also
+  /// pulls its drift back (the soft step's biased pass).
   static void solveFriction(Constraint& c, Point& p, bool anchored);
   /// Each moving body's shift and turn since prepare, for motionSincePrepare to read: the bodies
   /// move between passes but not within one.

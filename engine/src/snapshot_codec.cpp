@@ -380,10 +380,6 @@ const ColliderRecord* findCollider(const CollisionState& state, collision::Colli
   return it != state.colliders.end() && it->id == id ? &*it : nullptr;
 }
 
-std::string indexed(const char* list, std::size_t i) {
-  return std::string(list) + "[" + std::to_string(i) + "]";
-}
-
 // Manifolds, candidates and events name bodies by owner handle, and the world indexes its slots
 // with them (destroyBody wakes a manifold's other body before the next step ends the manifold).
 // A handle must name a body this world issued: a slot it has, a generation that slot reached.
@@ -454,7 +450,7 @@ void checkContactReferences(const CollisionState& state, const ContactCacheState
   const ContactReferences refs(state, slots);
   const collision::ContactState& contacts = state.contacts;
   for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
-    refs.checkPair(contacts.manifolds[i], indexed("contacts.manifolds", i));
+    refs.checkPair(contacts.manifolds[i], collision::detail::indexedField("contacts.manifolds", i));
   }
   const std::pair<const std::vector<ContactPair>*, const char*> lists[] = {
       {&contacts.candidates, "contacts.candidates"},
@@ -462,7 +458,8 @@ void checkContactReferences(const CollisionState& state, const ContactCacheState
       {&cache.persistEvents, "contacts.persist_events"},
       {&cache.endEvents, "contacts.end_events"}};
   for (const auto& [list, name] : lists) {
-    for (std::size_t i = 0; i < list->size(); ++i) refs.checkPair((*list)[i], indexed(name, i));
+    for (std::size_t i = 0; i < list->size(); ++i)
+      refs.checkPair((*list)[i], collision::detail::indexedField(name, i));
   }
 
   auto find = [](const std::vector<ContactPair>& pairs, const Manifold& m) -> const ContactPair* {
@@ -473,7 +470,7 @@ void checkContactReferences(const CollisionState& state, const ContactCacheState
   };
   for (std::size_t i = 0; i < contacts.manifolds.size(); ++i) {
     const Manifold& m = contacts.manifolds[i];
-    const std::string field = indexed("contacts.manifolds", i);
+    const std::string field = collision::detail::indexedField("contacts.manifolds", i);
     const ContactPair* candidate = find(contacts.candidates, m);
     if (candidate == nullptr || !sameOwners(m, *candidate)) {
       throw Error(field + ": no candidate pair (" + std::to_string(m.a) + ", " +

@@ -4,9 +4,11 @@
 // reason". Internal: on the include path of Tumble's own sources only, never installed.
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include "tumble/collision/collision_state.h"
 #include "tumble/math.h"
 
 namespace tumble::collision::detail {
@@ -49,5 +51,11 @@ std::string printable(std::string_view text);
 /// printable(text) between double quotes, with `"` and `\` escaped, cut to its first 64 bytes
 /// (then `...`) so that a long value cannot swamp the message.
 std::string quotedForMessage(std::string_view text);
+
+/// "list[i]": the name of a list's element in a message.
+std::string indexedField(std::string_view list, std::size_t i);
+/// Each pair with 0 < a < b, and the list sorted by (a, b), each pair once. Such lists may name
+/// colliders removed since (a candidate pair, an end event), so only their order is checked.
+void requireSortedPairs(std::span<const ContactPair> pairs, std::string_view list);
 
 }  // namespace tumble::collision::detail
