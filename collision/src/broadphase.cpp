@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tumble/internal/assert.h"
+
 namespace tumble::collision::detail {
 namespace {
 
@@ -17,8 +19,8 @@ bool contains(const Aabb& outer, const Aabb& inner) {
 
 }  // namespace
 
-void Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter& filter,
-                     const Aabb& box) {
+std::uint32_t Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter& filter,
+                              const Aabb& box) {
   std::uint32_t slot;
   if (free_.empty()) {
     slot = static_cast<std::uint32_t>(proxies_.size());
@@ -32,34 +34,34 @@ void Broadphase::add(ColliderId id, const Collider* collider, const ProxyFilter&
   const bool listed = proxies_[slot].dirty;
   proxies_[slot] = {id, collider, filter, box.inflated(kFatAllowance), true, listed};
   boxes_[slot] = box;
-  index_[id] = slot;
+  ++liveCount_;
   markDirty(slot);
+  return slot;
 }
 
-void Broadphase::remove(ColliderId id) {
-  auto it = index_.find(id);
-  if (it == index_.end()) {
-    return;
-  }
-  proxies_[it->second].alive = false;
-  markDirty(it->second);  // its pairs go at the next update
-  free_.push_back(it->second);
-  index_.erase(it);
+void Broadphase::remove(std::uint32_t slot) {
+  TUMBLE_ASSERT(slot < proxies_.size() && proxies_[slot].alive);
+  proxies_[slot].alive = false;
+  markDirty(slot);  // its pairs go at the next update
+  free_.push_back(slot);
+  --liveCount_;
 }
 
-void Broadphase::move(ColliderId id, const Aabb& box, const Vec3& travel) {
-  auto it = index_.find(id);
-  if (it == index_.end()) {
-    return;
-  }
-  Proxy& p = proxies_[it->second];
-  boxes_[it->second] = box;
-  if (!contains(p.fat, box)) {
+void Broadphase::move(std::uint32_t slot, const Aabb& box, const Vec3& travel) {
+  TUMBLE_ASSERT(slot < proxies_.size() && proxies_[slot].alive);
+  Proxy& p = proxies_[slot];
+  boxes_[slot] = box;
+  const Vec3 ahead = kFatTravelSteps * travel;
+  // A fat box made while its body fell reaches a few steps' fall below it, and would keep the
+  // body paired with every neighbour down there once it rests inside it: one much wider than a
+  // new one would be is made again (Box2D's rule for its tree's boxes).
+  const Vec3 newWidth = (box.max - box.min).array() + 2.0 * kFatAllowance + ahead.array().abs();
+  const bool oversized = ((p.fat.max - p.fat.min) - newWidth).maxCoeff() > kFatOversize;
+  if (!contains(p.fat, box) || oversized) {
     p.fat = box.inflated(kFatAllowance);
-    const Vec3 ahead = kFatTravelSteps * travel;
     p.fat.min += ahead.cwiseMin(0.0);
     p.fat.max += ahead.cwiseMax(0.0);
-    markDirty(it->second);
+    markDirty(slot);
   }
 }
 
@@ -171,8 +173,7 @@ bool Broadphase::pairs(std::size_t limit, std::vector<Pair>& out) {
   if (!dirty_.empty()) {
     // Each dirty proxy is tested against every other: past an eighth of them, or past
     // kMostDirtyForUpdate, a rebuild is cheaper.
-    if (fatPairsValid_ && dirty_.size() <= kMostDirtyForUpdate &&
-        8 * dirty_.size() <= index_.size()) {
+    if (fatPairsValid_ && dirty_.size() <= kMostDirtyForUpdate && 8 * dirty_.size() <= liveCount_) {
       fatPairsValid_ = updateFatPairs(limit);
     } else {
       fatPairsValid_ = false;

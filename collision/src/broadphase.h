@@ -3,13 +3,13 @@
 //
 // Each proxy keeps, besides the box it was last given, a fat box grown by a motion allowance.
 // The fat boxes' overlapping pairs are kept from update to update; only the pairs of a proxy
-// whose box left its fat box (or which came or went) are found again, against every other proxy,
-// and when many did, all are swept again. Each update filters the kept pairs with the given boxes,
+// whose box left its fat box, or whose fat box has grown much wider than a new one would be (or
+// which came or went), are found again, against every other proxy, and when many did, all are
+// swept again. Each update filters the kept pairs with the given boxes,
 // so the pairs reported are exactly the pairs of overlapping given boxes, while a resting pile
 // costs one box test per kept pair.
 
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -27,6 +27,10 @@ inline constexpr double kFatAllowance = 0.02;
 /// rebuilds the whole grid each step. Only the cost depends on it: the pairs reported are those of
 /// the given boxes.
 inline constexpr double kFatTravelSteps = 4.0;
+/// m: how much wider than a new one, along some axis, a fat box may be before it is made again.
+/// A fat box shrinks only when it is this much too wide, so a body slowing down remakes it a few
+/// times, not at every step.
+inline constexpr double kFatOversize = 4.0 * kFatAllowance;
 
 /// Which pairs the broadphase never reports: static with static, one owner, groups and masks.
 struct ProxyFilter {
@@ -50,12 +54,15 @@ public:
     std::int64_t lo[3], hi[3];
   };
 
-  /// `collider` is handed back with the pairs; it must outlive the proxy.
-  void add(ColliderId id, const Collider* collider, const ProxyFilter& filter, const Aabb& box);
-  void remove(ColliderId id);
-  /// The proxy's box becomes `box`; its fat box only when `box` left it. `travel` (m) is how far
-  /// the proxy is expected to move over the coming step, which the new fat box reaches ahead.
-  void move(ColliderId id, const Aabb& box, const Vec3& travel = Vec3::Zero());
+  /// Adds a proxy and returns its slot, by which it is moved and removed. `collider` is handed
+  /// back with the pairs; it must outlive the proxy.
+  std::uint32_t add(ColliderId id, const Collider* collider, const ProxyFilter& filter,
+                    const Aabb& box);
+  void remove(std::uint32_t slot);
+  /// The proxy's box becomes `box`; its fat box only when `box` left it or it grew much larger
+  /// than a new one. `travel` (m) is how far the proxy is expected to move over the coming step,
+  /// which the new fat box reaches ahead.
+  void move(std::uint32_t slot, const Aabb& box, const Vec3& travel = Vec3::Zero());
 
   /// Replaces `out` with every pair of overlapping boxes the filters let through, sorted by
   /// (a, b), each once, stopping at `limit` of them. Returns whether it stopped there (more
@@ -101,8 +108,7 @@ private:
   // boxes, and side by side they stay in the nearest cache.
   std::vector<Aabb> boxes_;
   std::vector<std::uint32_t> free_;
-  // Looked up by id only, never iterated, so its hash order cannot reach any output.
-  std::unordered_map<ColliderId, std::uint32_t> index_;
+  std::size_t liveCount_ = 0;
   std::vector<std::uint32_t> order_;  // live proxies by fat box min x, reused between sweeps
   std::vector<FatPair> fatPairs_;     // sorted by (a, b)
   std::vector<FatPair> newPairs_;     // scratch for updateFatPairs

@@ -81,7 +81,8 @@ void CollisionWorld::setSettings(const CollisionSettings& settings) {
   if (marginChanged) {
     // Cheap: a box that stays inside its fat box leaves the broadphase's pairs as they are.
     for (const auto& [id, c] : impl_->colliders) {
-      impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
+      impl_->broadphase.move(c.proxy, Impl::broadphaseBox(c, settings_.speculativeMargin),
+                             c.travel);
     }
   }
 }
@@ -123,8 +124,7 @@ ColliderId CollisionWorld::add(const ColliderDef& def) {
 }
 
 void CollisionWorld::remove(ColliderId id) {
-  impl_->find(id, "collider");
-  impl_->broadphase.remove(id);
+  impl_->broadphase.remove(impl_->find(id, "collider").proxy);
   impl_->byId.erase(id);
   impl_->colliders.erase(id);
 }
@@ -136,14 +136,14 @@ void CollisionWorld::setSpeculativeMotion(ColliderId id, const Vec3& travel, dou
   detail::requireNonNegative(turn, "turn");
   c.travel = travel;
   c.turn = turn;
-  impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
+  impl_->broadphase.move(c.proxy, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
 }
 
 void CollisionWorld::setBodyPose(ColliderId id, const Pose& bodyPose) {
   Collider& c = impl_->find(id, "collider");
   const Pose body = detail::checkedPose(bodyPose, "body_pose");
   c.place(body * c.localPose);
-  impl_->broadphase.move(id, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
+  impl_->broadphase.move(c.proxy, Impl::broadphaseBox(c, settings_.speculativeMargin), c.travel);
 }
 
 Aabb CollisionWorld::worldAabb(ColliderId id) const { return impl_->find(id, "collider").aabb; }

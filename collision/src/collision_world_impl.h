@@ -28,7 +28,8 @@ struct Collider {
   std::uint32_t group = 1;
   std::uint32_t mask = kAllGroups;
   FclShapePtr fcl;
-  CacheGeometry cache;  ///< the pose again, in the form the pair cache reads
+  CacheGeometry cache;      ///< the pose again, in the form the pair cache reads
+  std::uint32_t proxy = 0;  ///< its slot in the broadphase
   /// m: how far the collider may travel over the coming step (a straight displacement) and how
   /// far its surface may move by turning, as the engine last declared them (setSpeculativeMotion).
   Vec3 travel = Vec3::Zero();
@@ -140,7 +141,8 @@ struct CollisionWorld::Impl {
   void addProxy(ColliderId id, Collider& c, double margin) {
     byId.emplace(id, &c);
     try {
-      broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
+      c.proxy =
+          broadphase.add(id, &c, {c.owner, c.isStatic, c.group, c.mask}, broadphaseBox(c, margin));
     } catch (...) {
       byId.erase(id);
       throw;

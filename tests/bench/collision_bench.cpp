@@ -140,9 +140,10 @@ void broadphaseUpdate(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const Scatter s = scatter(count, 7);
   detail::Broadphase broadphase;
+  std::vector<std::uint32_t> slots;
   for (int i = 0; i < count; ++i) {
-    broadphase.add(static_cast<ColliderId>(i + 1), nullptr, ownFilter(i),
-                   computeAabb(s.shapes[i], s.poses[i]).inflated(0.01));
+    slots.push_back(broadphase.add(static_cast<ColliderId>(i + 1), nullptr, ownFilter(i),
+                                   computeAabb(s.shapes[i], s.poses[i]).inflated(0.01)));
   }
   std::vector<detail::Broadphase::Pair> pairs;
   broadphase.pairs(std::numeric_limits<std::size_t>::max(), pairs);
@@ -152,7 +153,7 @@ void broadphaseUpdate(benchmark::State& state) {
     for (int i = 0; i < count; ++i) {
       Pose p = s.poses[i];
       p.position += Vec3(jitter(rng), jitter(rng), jitter(rng));
-      broadphase.move(static_cast<ColliderId>(i + 1), computeAabb(s.shapes[i], p).inflated(0.01));
+      broadphase.move(slots[i], computeAabb(s.shapes[i], p).inflated(0.01));
     }
   }
   state.counters["bodies"] = count;
