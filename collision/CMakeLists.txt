@@ -5,6 +5,7 @@ add_library(tumble_collision
   src/aabb.cpp
   src/broadphase.cpp
   src/broadphase_grid.cpp
+  src/closed_form.cpp
   src/collision_world.cpp
   src/collision_world_state.cpp
   src/fcl_adapter.cpp

@@ -37,6 +37,18 @@ bool clearlyApart(const detail::Broadphase::Pair& pair, double margin) {
          margin + detail::kSeparationSlack;
 }
 
+// The narrowphase's anchors are in the shapes' frames; the solver wants the bodies'.
+void anchorInBodies(const Collider& ca, const Collider& cb, Manifold& m) {
+  for (ContactPoint& p : m.contacts()) {
+    if (!ca.centred) p.localA = ca.localPose.transformPoint(p.localA);
+    if (!cb.centred) p.localB = cb.localPose.transformPoint(p.localB);
+  }
+}
+
+detail::PlacedSolid placed(const Collider& c) {
+  return {c.solid, c.solidSize, &c.cache.worldPose.position, &c.cache.worldRotation};
+}
+
 // One candidate pair's manifold from the narrowphase, built in `out`; `apartBy` gets a lower
 // bound on the gap when the narrowphase found the pair certainly apart beyond the margin, else
 // NaN. Reads only the pair and writes only its outputs, so pairs may run in any order.
@@ -55,11 +67,7 @@ PairOutcome buildPair(const detail::Broadphase::Pair& pair, double margin, const
   out.b = pair.b;
   out.ownerA = ca.owner;
   out.ownerB = cb.owner;
-  for (ContactPoint& p : out.contacts()) {
-    // The narrowphase anchors are in the shapes' frames; the solver wants the bodies'.
-    p.localA = ca.localPose.transformPoint(p.localA);
-    p.localB = cb.localPose.transformPoint(p.localB);
-  }
+  anchorInBodies(ca, cb, out);
   detail::recordBuild(out, ca.worldPose, cb.worldPose, margin);
   return PairOutcome::Built;
 }
@@ -212,7 +220,33 @@ void CollisionWorld::update() {
     }
     const bool knownApart =
         oldApart < apart.size() && apart[oldApart].a == pair.a && apart[oldApart].b == pair.b;
-    const double margin = detail::pairMargin(*pair.colliderA, *pair.colliderB, base);
+    const Collider& ca = *pair.colliderA;
+    const Collider& cb = *pair.colliderB;
+    const double margin = detail::pairMargin(ca, cb, base);
+    if (detail::hasClosedForm(ca.solid, cb.solid)) {
+      // Exact, and cheaper than asking the cache whether a stored answer still holds.
+      Manifold& m = fresh[slotFor()];
+      const Manifold* last = known ? &manifolds_[old] : nullptr;
+      const detail::ClosedFormAnswer answer =
+          detail::closedFormContact(placed(ca), placed(cb), margin, m, nullptr, last);
+      if (answer == detail::ClosedFormAnswer::Apart) {
+        outcomes[i] = PairOutcome::Separated;  // its slot is handed out again
+        continue;
+      }
+      if (answer == detail::ClosedFormAnswer::Touching) {
+        m.a = pair.a;
+        m.b = pair.b;
+        m.ownerA = ca.owner;
+        m.ownerB = cb.owner;
+        m.build = ManifoldBuild{};  // nothing to reuse
+        anchorInBodies(ca, cb, m);
+        // A pair with a closed form touches at one point, which continues the one it had.
+        if (last && last->pointCount == 1) m.points[0].refreshedFrom = 0;
+        outcomes[i] = PairOutcome::ClosedForm;
+        slots[i] = static_cast<std::uint32_t>(used++);
+        continue;
+      }
+    }
     if (known && detail::refreshFromCache(manifolds_[old], pair.colliderA->cache,
                                           pair.colliderB->cache, margin, fresh[slotFor()])) {
       outcomes[i] = PairOutcome::Reused;
@@ -266,10 +300,14 @@ void CollisionWorld::update() {
     candidates.push_back({pair.a, pair.b, pair.colliderA->owner, pair.colliderB->owner});
     const PairOutcome outcome = outcomes[i];
     if (outcome == PairOutcome::Reused) ++cacheStats_.reused;
+    if (outcome == PairOutcome::ClosedForm) ++cacheStats_.closedForm;
     if (outcome == PairOutcome::Separated) ++cacheStats_.separated;
     if (outcome == PairOutcome::KeptApart) ++cacheStats_.keptApart;
     if (outcome == PairOutcome::Built || outcome == PairOutcome::Apart) ++cacheStats_.narrowphase;
-    if (outcome != PairOutcome::Reused && outcome != PairOutcome::Built) continue;
+    if (outcome != PairOutcome::Reused && outcome != PairOutcome::ClosedForm &&
+        outcome != PairOutcome::Built) {
+      continue;
+    }
     // Slots were handed out in pair order, so a manifold only ever moves towards the front.
     if (slots[i] != kept) fresh[kept] = fresh[slots[i]];
     TUMBLE_ASSERT(fresh[kept].pointCount <= kMaxManifoldPoints);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "broadphase.h"
+#include "closed_form.h"
 #include "fcl_adapter.h"
 #include "pair_cache.h"
 #include "tumble/collision/collision_world.h"
@@ -28,7 +29,12 @@ struct Collider {
   std::uint32_t group = 1;
   std::uint32_t mask = kAllGroups;
   FclShapePtr fcl;
-  CacheGeometry cache;      ///< the pose again, in the form the pair cache reads
+  CacheGeometry cache;  ///< the pose again, in the form the pair cache reads
+  /// The shape as the closed forms read it (closed_form.h), and whether the shape's frame is the
+  /// body's, so that its anchors need no turning into the body's frame.
+  Solid solid = Solid::Other;
+  Vec3 solidSize = Vec3::Zero();
+  bool centred = true;
   std::uint32_t proxy = 0;  ///< its slot in the broadphase
   /// m: how far the collider may travel over the coming step (a straight displacement) and how
   /// far its surface may move by turning, as the engine last declared them (setSpeculativeMotion).
@@ -48,8 +54,10 @@ struct Collider {
 
 /// What update() made of one candidate pair.
 enum class PairOutcome : std::uint8_t {
-  Reused,     ///< the cached manifold still holds: refreshed from its anchors
-  Separated,  ///< a cheap bound shows the pair apart beyond the margin: no narrowphase
+  Reused,      ///< the cached manifold still holds: refreshed from its anchors
+  ClosedForm,  ///< a pair with a closed form (closed_form.h), answered exactly and touching
+  /// A cheap bound (or a closed form) shows the pair apart beyond the margin: no narrowphase.
+  Separated,
   KeptApart,  ///< found apart before and has not moved enough to close the gap: no narrowphase
   Apart,      ///< the narrowphase found no contact within the margin
   Built,      ///< the narrowphase built a manifold
@@ -119,10 +127,14 @@ struct CollisionWorld::Impl {
   CollisionSettings markedSettings;
   tumble::detail::Workers workers;
 
-  /// The shape-derived fields of a collider whose shape is set.
+  /// The fields that follow from the shape and the local pose of a collider whose shape and
+  /// local pose are set.
   static void setShapeFields(Collider& c, detail::FclShapeCache& shapes) {
     c.fcl = shapes.get(c.shape);
     c.cache.measure(c.shape);
+    detail::describeSolid(c.shape, c.solid, c.solidSize);
+    c.centred = c.localPose.position == Vec3::Zero() &&
+                c.localPose.orientation.coeffs() == Quat::Identity().coeffs();
   }
 
   Collider& find(ColliderId id, const char* field) {

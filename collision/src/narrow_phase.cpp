@@ -1,5 +1,6 @@
 #include "tumble/collision/narrow_phase.h"
 
+#include "closed_form.h"
 #include "fcl_adapter.h"
 #include "manifold_build.h"
 #include "narrow_phase_detail.h"
@@ -43,47 +44,23 @@ std::optional<FclContact> checkApart(const Shape& a, const Pose& poseA, const Sh
   return contact;
 }
 
-// Two balls, in closed form: the normal along the line of centres, one point, the gap exact.
-// It is FCL's own answer for a ball pair, without the call around it (a request, a result, a
-// contact list) and the normal's refinement, which a pile of spheres pays thousands of times a
-// step while it falls (docs/collision.md, "Narrowphase").
-bool ballPair(double radiusA, const Pose& poseA, double radiusB, const Pose& poseB,
-              const Vec3& centres, double distance, double margin, Manifold& m, double* apartBy) {
-  const double depth = radiusA + radiusB - distance;
-  if (-depth > margin) {
-    if (apartBy) *apartBy = -depth;
-    return false;
-  }
-  m.normal = centres / distance;
-  tangentBasis(m.normal, m.tangent1, m.tangent2);
-  m.pointCount = 1;
-  ContactPoint& p = m.points[0];
-  p = ContactPoint{};
-  const Vec3 onA = poseA.position + radiusA * m.normal;
-  const Vec3 onB = poseB.position - radiusB * m.normal;
-  p.position = 0.5 * (onA + onB);
-  // From the centres: the surface point less its centre would round away the radius's last bits.
-  p.localA = poseA.orientation.conjugate() * (radiusA * m.normal);
-  p.localB = poseB.orientation.conjugate() * (-radiusB * m.normal);
-  p.depth = depth;
-  return true;
-}
-
 }  // namespace
 
 bool collideChecked(const Shape& a, const FclShape& fa, const Pose& poseA, const Shape& b,
                     const FclShape& fb, const Pose& poseB, double margin, Manifold& m,
                     double* apartBy, const Vec3* normalHintInA) {
-  const BoundingVolume ballA = boundingVolume(a);
-  const BoundingVolume ballB = boundingVolume(b);
-  if (ballA.isBall && ballB.isBall) {
-    const Vec3 centres = poseB.position - poseA.position;
-    const double distance = centres.norm();
-    // Concentric balls have no line of centres: FCL picks their normal.
-    if (distance > 0.0) {
-      return ballPair(ballA.halfExtents.x(), poseA, ballB.halfExtents.x(), poseB, centres, distance,
-                      margin, m, apartBy);
-    }
+  PlacedSolid solidA, solidB;
+  describeSolid(a, solidA.solid, solidA.size);
+  describeSolid(b, solidB.solid, solidB.size);
+  if (hasClosedForm(solidA.solid, solidB.solid)) {
+    const Mat3 rotationA = poseA.orientation.toRotationMatrix();
+    const Mat3 rotationB = poseB.orientation.toRotationMatrix();
+    solidA.origin = &poseA.position;
+    solidA.rotation = &rotationA;
+    solidB.origin = &poseB.position;
+    solidB.rotation = &rotationB;
+    const ClosedFormAnswer answer = closedFormContact(solidA, solidB, margin, m, apartBy);
+    if (answer != ClosedFormAnswer::Undecided) return answer == ClosedFormAnswer::Touching;
   }
   FclApart apart;
   std::optional<FclContact> contact = fclContact(fa, poseA, fb, poseB, margin, &apart);

@@ -1,6 +1,6 @@
 // Narrowphase: every pair of {sphere, box, cone, ground box}, both orders, against geometry
-// worked out by hand. Tolerances: pairs solved in closed form (sphere-sphere by Tumble itself,
-// sphere-box and box-box by FCL) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone
+// worked out by hand. Tolerances: pairs solved in closed form (sphere-sphere and sphere-box by
+// Tumble itself, box-box by FCL) are checked to 1e-6 in depth and 1e-9 in normal; pairs with a cone
 // go through libccd's MPR, which converges to about 1e-6 on support distances but leaves normals
 // off by up to ~5e-4 on the slant for a sphere (measured: n = (0.8944, 0.0005, 0.4472)) and 1.6e-3
 // for a box vertex pressed into it (measured here), so those are checked to 1e-4 in depth and 3e-3
@@ -111,15 +111,24 @@ TEST(CollisionSphereSphere, SpeculativeGapInsideAndOutsideMargin) {
   EXPECT_FALSE(collide(kSphere, at(Vec3::Zero()), kSphere, at(Vec3(0, 1.005, 0)), 0.0));
 }
 
+/// Numbers uniform in [lo, hi) from a fixed sequence, so that every run tries the same poses.
+class Uniform {
+public:
+  explicit Uniform(std::uint64_t seed) : state_(seed) {}
+  double operator()(double lo, double hi) {
+    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state_ >> 11) * 0x1p-53;
+  }
+
+private:
+  std::uint64_t state_;
+};
+
 // Two balls have a contact in closed form, so at any poses and radii it holds to round-off: the
 // normal along the line of centres, the depth the radii's sum less the distance, and each anchor
 // on its own ball's surface, where the other anchor lies along the normal by the depth.
 TEST(CollisionSphereSphere, AnyPairIsExactToRoundOff) {
-  std::uint64_t state = 12345;
-  const auto uniform = [&](double lo, double hi) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1p-53;
-  };
+  Uniform uniform(12345);
   for (int trial = 0; trial < 200; ++trial) {
     const double ra = uniform(0.01, 2.0), rb = uniform(0.01, 2.0);
     const Vec3 direction = Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
@@ -150,6 +159,59 @@ TEST(CollisionSphereSphere, CoincidentCentresGiveAUnitNormal) {
 }
 
 // ---------------------------------------------------------------- sphere-box
+
+// A ball and a box have a contact in closed form too: the box's nearest point to the ball's
+// centre, or for a centre inside the box the nearest face. At any poses and sizes, with the centre
+// outside the box, on a face, past an edge or a corner, or inside it, and in both orders: each
+// anchor lies on its own surface, the depth is the radius less the centre's signed distance to
+// the box, and moving the ball by the depth along the normal leaves the two just touching.
+TEST(CollisionSphereBox, AnyPairIsExactToRoundOff) {
+  Uniform uniform(777);
+  int inside = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Vec3 half(uniform(0.05, 2.0), uniform(0.05, 2.0), uniform(0.05, 2.0));
+    const double r = uniform(0.02, 1.0);
+    const Pose boxPose = at(Vec3(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)),
+                            rotation(uniform(0, 6.3), Vec3(uniform(-1, 1), 1.0, uniform(-1, 1))));
+    // Each axis of the centre, in the box's frame, inside the slab or past one of its faces (by
+    // at most 0.55 r, so that even past a corner the ball reaches the box).
+    Vec3 local;
+    for (int k = 0; k < 3; ++k) {
+      const double pick = uniform(0, 1);
+      local[k] = pick < 0.5 ? uniform(-1, 1) * half[k]
+                            : (pick < 0.75 ? 1.0 : -1.0) * (half[k] + uniform(0.0, 0.55 * r));
+    }
+    const Vec3 centre = boxPose.transformPoint(local);
+    const Pose ballPose =
+        at(centre, rotation(uniform(0, 6.3), Vec3(1.0, uniform(-1, 1), uniform(-1, 1))));
+    const Shape box = Box{half};
+    const double sdf = signedDistance(box, boxPose, centre);
+    inside += sdf < 0.0 ? 1 : 0;
+    const double margin = 0.1 * r;
+    const double scale = half.norm() + r + boxPose.position.norm();
+    for (const bool ballFirst : {false, true}) {
+      const std::optional<Manifold> m = ballFirst
+                                            ? collide(Sphere{r}, ballPose, box, boxPose, margin)
+                                            : collide(box, boxPose, Sphere{r}, ballPose, margin);
+      ASSERT_TRUE(m) << "trial " << trial;
+      ASSERT_EQ(m->pointCount, 1u);
+      const ContactPoint& p = m->points[0];
+      const Vec3 onA = (ballFirst ? ballPose : boxPose).transformPoint(p.localA);
+      const Vec3 onB = (ballFirst ? boxPose : ballPose).transformPoint(p.localB);
+      const Vec3 onBall = ballFirst ? onA : onB, onBox = ballFirst ? onB : onA;
+      const Vec3 towardsBall = ballFirst ? Vec3(-m->normal) : m->normal;
+      EXPECT_NEAR(m->normal.norm(), 1.0, 1e-15) << "trial " << trial;
+      EXPECT_NEAR(p.depth, r - sdf, 1e-14 * scale) << "trial " << trial;
+      EXPECT_NEAR((ballFirst ? p.localA : p.localB).norm(), r, 4e-15 * r);
+      EXPECT_NEAR(signedDistance(box, boxPose, onBox), 0.0, 1e-14 * scale) << "trial " << trial;
+      EXPECT_LT((onA - onB - p.depth * m->normal).norm(), 1e-14 * scale) << "trial " << trial;
+      EXPECT_LT((p.position - 0.5 * (onBall + onBox)).norm(), 1e-14 * scale);
+      EXPECT_NEAR(signedDistance(box, boxPose, centre + p.depth * towardsBall), r, 1e-13 * scale)
+          << "trial " << trial;
+    }
+  }
+  EXPECT_GT(inside, 20) << "the centres should reach inside the box as well";
+}
 
 TEST(CollisionSphereBox, RestingOnFace) {
   const Expect e = points(normalDepth(Vec3::UnitY(), 0.01), 1, 1);

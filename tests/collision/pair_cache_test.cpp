@@ -1,6 +1,7 @@
 // The pair cache: a manifold reused while its pair hardly moved must agree with the one the
 // narrowphase would build at the same poses, in the motions where a stale one would hurt (a
-// turning box, a cone rolling on its rim, a sphere rolling over an edge); a pair that moved past
+// turning box, a cone rolling on its rim); a sphere rolling over an edge, whose contact has a
+// closed form, is answered afresh at every step; a pair that moved past
 // the tolerance is built again; the record survives a rollback. A pair found apart is not asked
 // again until it could have closed the gap, and skipping it never changes an answer.
 
@@ -73,7 +74,24 @@ std::string disagreement(const Manifold& world, const Manifold& fresh) {
 struct Counts {
   std::size_t reused = 0;
   std::size_t built = 0;
+  std::size_t closedForm = 0;
+  std::size_t exact = 0;  // updates whose manifold was the narrowphase's to the last bit
 };
+
+bool sameBits(const Manifold& world, const Manifold& fresh) {
+  if (world.pointCount != fresh.pointCount || world.normal != fresh.normal ||
+      world.tangent1 != fresh.tangent1 || world.tangent2 != fresh.tangent2) {
+    return false;
+  }
+  for (std::size_t i = 0; i < world.pointCount; ++i) {
+    const ContactPoint &p = world.points[i], &q = fresh.points[i];
+    if (p.position != q.position || p.localA != q.localA || p.localB != q.localB ||
+        p.depth != q.depth) {
+      return false;
+    }
+  }
+  return true;
+}
 
 /// Moves B along `path` (step -> pose) on A for `steps` updates, checking every manifold against
 /// a fresh narrowphase. Both colliders' shape frames are their body frames.
@@ -89,12 +107,14 @@ Counts follow(const ColliderDef& a, const Shape& shapeB, const std::function<Pos
     world.update();
     run.reused += world.pairCacheStats().reused;
     run.built += world.pairCacheStats().narrowphase;
+    run.closedForm += world.pairCacheStats().closedForm;
     const std::optional<Manifold> fresh = collide(a.shape, a.bodyPose, shapeB, pose, kMargin);
     const Manifold* m = world.findManifold(idA, idB);
     EXPECT_EQ(m != nullptr, fresh.has_value()) << "step " << step;
     if (m != nullptr && fresh) {
       const std::string why = disagreement(*m, *fresh);
       EXPECT_TRUE(why.empty()) << "step " << step << ": " << why;
+      run.exact += sameBits(*m, *fresh) ? 1 : 0;
     }
   }
   return run;
@@ -133,7 +153,9 @@ TEST(CollisionPairCache, AConeRollingOnItsRimAgreesWithTheNarrowphase) {
   EXPECT_GT(run.built, 10u);
 }
 
-TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
+// A ball's contact has a closed form cheaper than the cache's test, so the world works it out
+// afresh at every update: it is the narrowphase's own answer, to the last bit.
+TEST(CollisionPairCache, ASphereRollingOverABoxEdgeIsTheNarrowphasesAnswerAtEveryStep) {
   const ColliderDef block = staticBox(Vec3::Constant(0.5), at(Vec3::Zero()));
   const double r = 0.25, sink = 0.001, speed = 2e-4 * kScale;  // m, m, m a step
   const Shape ball = Sphere{r};
@@ -152,9 +174,12 @@ TEST(CollisionPairCache, ASphereRollingOverABoxEdgeAgreesWithTheNarrowphase) {
     return at(centre, rotation(-(0.02 + speed * step) / r, Vec3::UnitZ()));
   };
   // 60 degrees over the edge.
-  const Counts run = follow(block, ball, path, static_cast<int>(600 / kScale));
-  EXPECT_GT(run.reused, 100u);
-  EXPECT_GT(run.built, 100u);
+  const int steps = static_cast<int>(600 / kScale);
+  const Counts run = follow(block, ball, path, steps);
+  EXPECT_EQ(run.reused, 0u);
+  EXPECT_EQ(run.built, 0u);
+  EXPECT_EQ(run.closedForm, static_cast<std::size_t>(steps));
+  EXPECT_EQ(run.exact, static_cast<std::size_t>(steps));
 }
 
 class CollisionPairCacheTolerance : public ::testing::Test {

@@ -85,15 +85,23 @@ TEST(SpeculativeMotion, AMarginJustShortOfTheGapFindsNothing) {
 
 TEST(SpeculativeMotion, ASteadyMotionKeepsReusingTheManifold) {
   // The ladder rounds the margin up, so a speed that changes a little from step to step leaves
-  // the pair at its margin, and the cache can answer it.
-  TwoSpheres s(Vec3(1, 0, 0));
-  s.world.setSpeculativeMotion(s.left, Vec3(0.35, 0, 0), 0.0);
-  s.world.update();
-  ASSERT_EQ(s.world.manifolds().size(), 1u);
-  s.world.setSpeculativeMotion(s.left, Vec3(0.351, 0, 0), 0.0);
-  s.world.update();
-  ASSERT_EQ(s.world.manifolds().size(), 1u);
-  EXPECT_EQ(s.world.pairCacheStats().reused, 1u);
+  // the pair at its margin, and the cache can answer it. Two cubes: a ball's contact has a
+  // closed form and never asks the cache.
+  CollisionWorld world{CollisionSettings{kBase}};
+  ColliderDef def;
+  def.shape = Box{Vec3::Constant(kRadius)};
+  def.owner = 1;
+  const ColliderId left = world.add(def);
+  def.owner = 2;
+  def.bodyPose.position = Vec3(2.0 * kRadius + kGap, 0, 0);
+  world.add(def);
+  world.setSpeculativeMotion(left, Vec3(0.35, 0, 0), 0.0);
+  world.update();
+  ASSERT_EQ(world.manifolds().size(), 1u);
+  world.setSpeculativeMotion(left, Vec3(0.351, 0, 0), 0.0);
+  world.update();
+  ASSERT_EQ(world.manifolds().size(), 1u);
+  EXPECT_EQ(world.pairCacheStats().reused, 1u);
 }
 
 TEST(SpeculativeMotion, BadMotionNamesTheFieldAndChangesNothing) {

@@ -60,7 +60,10 @@ inline constexpr double kPairCacheMarginShare = 0.25;
 
 /// How the last update() found its manifolds.
 struct PairCacheStats {
-  std::size_t reused = 0;       ///< manifolds refreshed from the previous update's
+  std::size_t reused = 0;  ///< manifolds refreshed from the previous update's
+  /// Manifolds of pairs with an exact answer cheaper than the cache (two balls, a ball and a
+  /// box), worked out afresh at every update.
+  std::size_t closedForm = 0;
   std::size_t narrowphase = 0;  ///< candidate pairs that went through the narrowphase
   std::size_t separated = 0;    ///< candidate pairs a cheap bound showed to lie beyond the margin
   /// Candidate pairs found apart beyond the margin before that have not moved enough since to

@@ -26,9 +26,11 @@ struct ContactPoint {
   Vec3 localA = Vec3::Zero();    ///< m, the point on A's surface in A's body frame
   Vec3 localB = Vec3::Zero();    ///< m, the point on B's surface in B's body frame
   double depth = 0.0;            ///< m, > 0 overlapping, < 0 a speculative gap of -depth
-  /// For a point the pair cache refreshed from its anchors, its index among the points of the
-  /// pair's manifold of the previous update (the same pair of material points); kNotRefreshed for
-  /// a point the narrowphase found, which a caller that keeps state per point must match itself.
+  /// For a point that continues one of the pair's manifold of the previous update, that point's
+  /// index there: a point the pair cache refreshed from its anchors (the same pair of material
+  /// points), or the one point of a pair answered in closed form that touched before (the same
+  /// contact; two balls, a ball and a box). kNotRefreshed for a point the narrowphase found, which
+  /// a caller that keeps state per point must match itself.
   std::uint8_t refreshedFrom = kNotRefreshed;
 };
 
