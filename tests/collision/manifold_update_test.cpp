@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "collider_defs.h"
 #include "geometry_oracle.h"
 #include "tumble/collision/collision_world.h"
+#include "tumble/collision/narrow_phase.h"
 
 namespace tumble::collision::test {
 namespace {
@@ -141,6 +143,52 @@ TEST(CollisionManifolds, TheNarrowphasesPointsAreNewAndTheCachesNameTheirOldSelv
   ASSERT_EQ(world.pairCacheStats().reused, 0u);
   for (const ContactPoint& p : world.manifolds()[0].contacts())
     EXPECT_EQ(p.refreshedFrom, kNotRefreshed);
+}
+
+// A ball's contact with the ground has a closed form, worked out afresh at every update however
+// far the ball moved (no cache, no narrowphase): the same bits as the stateless collide(), and
+// its one point continues the one before. A ball set off its body's origin gets its anchor in
+// the body's frame.
+TEST(CollisionManifolds, AClosedFormPairIsExactAtEveryUpdateAndItsPointGoesOn) {
+  CollisionWorld world;
+  world.add(ground());
+  const Shape ball = Sphere{0.5};
+  ColliderDef def = body(ball, at(Vec3(0, 0.49, 0)), 1);
+  const ColliderId id = world.add(def);
+  world.update();
+  ASSERT_EQ(world.manifolds().size(), 1u);
+  EXPECT_EQ(world.pairCacheStats().closedForm, 1u);
+  EXPECT_EQ(world.manifolds()[0].points[0].refreshedFrom, kNotRefreshed);
+  const Pose moved = at(Vec3(0.05, 0.495, -0.03), rotation(0.4, Vec3(1, 2, 3).normalized()));
+  world.setBodyPose(id, moved);
+  world.update();
+  EXPECT_EQ(world.pairCacheStats().closedForm, 1u);
+  EXPECT_EQ(world.pairCacheStats().reused + world.pairCacheStats().narrowphase, 0u);
+  const Manifold& m = world.manifolds()[0];
+  const std::optional<Manifold> fresh =
+      collide(ground().shape, ground().bodyPose, ball, moved, world.settings().speculativeMargin);
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(m.normal, fresh->normal);
+  EXPECT_EQ(m.tangent1, fresh->tangent1);
+  EXPECT_EQ(m.points[0].depth, fresh->points[0].depth);
+  EXPECT_EQ(m.points[0].position, fresh->points[0].position);
+  EXPECT_EQ(m.points[0].localA, fresh->points[0].localA);
+  EXPECT_EQ(m.points[0].localB, fresh->points[0].localB);
+  EXPECT_EQ(m.points[0].refreshedFrom, 0u);
+
+  CollisionWorld offset;
+  offset.add(ground());
+  def.localPose = at(Vec3(0.2, 0.0, 0.1), rotation(0.7, Vec3::UnitZ()));
+  def.bodyPose = at(Vec3(-0.2, 0.48, -0.1), rotation(0.3, Vec3::UnitY()));
+  offset.add(def);
+  offset.update();
+  ASSERT_EQ(offset.manifolds().size(), 1u);
+  const ContactPoint& p = offset.manifolds()[0].points[0];
+  const Vec3 centre = (def.bodyPose * def.localPose).position;
+  const Vec3 onBall = def.bodyPose.transformPoint(p.localB);
+  EXPECT_NEAR((onBall - centre).norm(), 0.5, 1e-15);
+  EXPECT_NEAR(onBall.y(), centre.y() - 0.5, 1e-15);
+  EXPECT_NEAR(p.depth, 0.5 - centre.y(), 1e-15);
 }
 
 TEST(CollisionManifolds, SameInputsGiveBitIdenticalManifolds) {

@@ -37,6 +37,38 @@ std::set<std::uint32_t> ids(const ManifoldMemory& m) {
   return out;
 }
 
+// A ball's contact is worked out afresh at every update (a closed form, no anchors kept), and
+// still goes on: rolling 5 cm a step across the floor, far past any anchor match, it keeps its
+// point's id and impulses, with the friction impulse carried as one vector in the plane.
+TEST(ContactCache, ARollingBallKeepsItsPointAndImpulses) {
+  Contacts contacts;
+  contacts.world.add(ground());
+  const double r = 0.3;
+  const ColliderId ball = contacts.world.add(body(Sphere{r}, at(Vec3(0, r - 0.002, 0)), 1));
+  contacts.update();
+  const std::uint32_t id = contacts.only().points[0].id;
+  for (int step = 1; step <= 50; ++step) {
+    const double x = 0.05 * step;
+    contacts.world.setBodyPose(ball,
+                               at(Vec3(x, r - 0.002, 0.5 * x), rotation(-x / r, Vec3::UnitZ())));
+    contacts.cache.memories()[0].points[0].normalImpulse = 3.0 + step;
+    contacts.cache.memories()[0].points[0].tangentImpulse = {0.1 * step, -0.2};
+    const ManifoldMemory before = contacts.only();
+    contacts.update();
+    ASSERT_EQ(contacts.world.pairCacheStats().closedForm, 1u);
+    const ManifoldMemory& m = contacts.only();
+    const PointMemory& p = m.points[0];
+    EXPECT_EQ(p.id, id);
+    EXPECT_EQ(p.age, static_cast<std::uint32_t>(step));
+    EXPECT_EQ(p.normalImpulse, 3.0 + step);
+    const Vec3 friction = 0.1 * step * before.tangent1 - 0.2 * before.tangent2;
+    EXPECT_LT(
+        (p.tangentImpulse[0] * m.tangent1 + p.tangentImpulse[1] * m.tangent2 - friction).norm(),
+        1e-14);
+    EXPECT_EQ(contacts.cache.persistEvents().size(), 1u);
+  }
+}
+
 TEST(ContactCache, RestingBoxKeepsItsPointIdsAndImpulsesFor100Updates) {
   Contacts contacts;
   const ColliderId g = contacts.world.add(ground());
