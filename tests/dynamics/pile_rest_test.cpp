@@ -79,12 +79,13 @@ TEST_P(PileRest, WithSleepingEveryBodyIsAsleepWithinTenSeconds) {
 // (docs/solver.md, section 2d). A body is at rest when over the last 10 s of 30 it moves no faster
 // than 2 mm/s and turns no faster than 0.01 rad/s. Which bodies end up rocking is chaotic: on 144
 // piles (12 seeds, each poured 12 times with every start nudged by 0 to 11 nm) 74% came wholly to
-// rest and the others left 1 to 21 of their 100 bodies moving (docs/solver.md, section 2d). So
-// the test pours eight piles and asks what held on all 144: in every pile at least 75 bodies at
-// rest, and at least half the piles wholly at rest.
+// rest and the others left 1 to 21 of their 100 bodies moving. So the test pours eight piles and
+// asks what held on each of the twelve pours of these eight seeds (at most 21 bodies moving in a
+// pile, 29 in all eight): at least 75 bodies at rest in every pile, and at most 5% of all 800
+// moving.
 TEST(PileRestAwake, MostBodiesComeToRestOverTheLastTenOfThirtySeconds) {
-  int wholly = 0;
-  const int piles = 8;
+  const unsigned piles = 8;
+  long movingInAll = 0;
   for (unsigned seed = 1; seed <= piles; ++seed) {
     World world;
     const std::vector<BodyId> ids = pourPile(world, seed);
@@ -99,11 +100,11 @@ TEST(PileRestAwake, MostBodiesComeToRestOverTheLastTenOfThirtySeconds) {
         }
       }
     }
-    const auto count = std::count(moving.begin(), moving.end(), true);
+    const long count = std::count(moving.begin(), moving.end(), true);
     EXPECT_LE(count, 25) << "seed " << seed;
-    wholly += count == 0 ? 1 : 0;
+    movingInAll += count;
   }
-  EXPECT_GE(2 * wholly, piles);
+  EXPECT_LE(movingInAll, static_cast<long>(piles * kBodies / 20));
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PileRest, ::testing::Values(1u, 2u, 3u));
