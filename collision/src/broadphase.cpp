@@ -55,9 +55,11 @@ void Broadphase::move(std::uint32_t slot, const Aabb& box, const Vec3& travel) {
   // A fat box made while its body fell reaches a few steps' fall below it, and would keep the
   // body paired with every neighbour down there once it rests inside it: one much wider than a
   // new one would be is made again (Box2D's rule for its tree's boxes).
-  const Vec3 newWidth = (box.max - box.min).array() + 2.0 * kFatAllowance + ahead.array().abs();
-  const bool oversized = ((p.fat.max - p.fat.min) - newWidth).maxCoeff() > kFatOversize;
-  if (!contains(p.fat, box) || oversized) {
+  const auto oversized = [&] {
+    const Vec3 newWidth = (box.max - box.min).array() + 2.0 * kFatAllowance + ahead.array().abs();
+    return ((p.fat.max - p.fat.min) - newWidth).maxCoeff() > kFatOversize;
+  };
+  if (!contains(p.fat, box) || oversized()) {
     p.fat = box.inflated(kFatAllowance);
     p.fat.min += ahead.cwiseMin(0.0);
     p.fat.max += ahead.cwiseMax(0.0);

@@ -30,6 +30,23 @@ struct Expect {
   std::size_t maxPoints = 4;
 };
 
+/// Whether two manifolds are the same to the bit in their frame and points: the normal, the
+/// tangents, and each point's position, anchors and depth.
+inline bool sameContactBits(const Manifold& x, const Manifold& y) {
+  if (x.pointCount != y.pointCount || x.normal != y.normal || x.tangent1 != y.tangent1 ||
+      x.tangent2 != y.tangent2) {
+    return false;
+  }
+  for (std::size_t i = 0; i < x.pointCount; ++i) {
+    const ContactPoint &p = x.points[i], &q = y.points[i];
+    if (p.position != q.position || p.localA != q.localA || p.localB != q.localB ||
+        p.depth != q.depth) {
+      return false;
+    }
+  }
+  return true;
+}
+
 inline void checkSane(const Manifold& m, const Shape& a, const Pose& pa, const Shape& b,
                       const Pose& pb, double margin) {
   ASSERT_TRUE(m.normal.allFinite());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "collider_defs.h"
+#include "contact_checks.h"
 #include "geometry_oracle.h"
 #include "tumble/collision/collision_world.h"
 #include "tumble/collision/narrow_phase.h"
@@ -168,12 +169,7 @@ TEST(CollisionManifolds, AClosedFormPairIsExactAtEveryUpdateAndItsPointGoesOn) {
   const std::optional<Manifold> fresh =
       collide(ground().shape, ground().bodyPose, ball, moved, world.settings().speculativeMargin);
   ASSERT_TRUE(fresh);
-  EXPECT_EQ(m.normal, fresh->normal);
-  EXPECT_EQ(m.tangent1, fresh->tangent1);
-  EXPECT_EQ(m.points[0].depth, fresh->points[0].depth);
-  EXPECT_EQ(m.points[0].position, fresh->points[0].position);
-  EXPECT_EQ(m.points[0].localA, fresh->points[0].localA);
-  EXPECT_EQ(m.points[0].localB, fresh->points[0].localB);
+  EXPECT_TRUE(sameContactBits(m, *fresh));
   EXPECT_EQ(m.points[0].refreshedFrom, 0u);
 
   CollisionWorld offset;

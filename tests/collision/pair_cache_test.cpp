@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "contact_checks.h"
 #include "geometry_oracle.h"
 #include "tumble/collision/collision_world.h"
 #include "tumble/collision/narrow_phase.h"
@@ -78,21 +79,6 @@ struct Counts {
   std::size_t exact = 0;  // updates whose manifold was the narrowphase's to the last bit
 };
 
-bool sameBits(const Manifold& world, const Manifold& fresh) {
-  if (world.pointCount != fresh.pointCount || world.normal != fresh.normal ||
-      world.tangent1 != fresh.tangent1 || world.tangent2 != fresh.tangent2) {
-    return false;
-  }
-  for (std::size_t i = 0; i < world.pointCount; ++i) {
-    const ContactPoint &p = world.points[i], &q = fresh.points[i];
-    if (p.position != q.position || p.localA != q.localA || p.localB != q.localB ||
-        p.depth != q.depth) {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// Moves B along `path` (step -> pose) on A for `steps` updates, checking every manifold against
 /// a fresh narrowphase. Both colliders' shape frames are their body frames.
 Counts follow(const ColliderDef& a, const Shape& shapeB, const std::function<Pose(int)>& path,
@@ -114,7 +100,7 @@ Counts follow(const ColliderDef& a, const Shape& shapeB, const std::function<Pos
     if (m != nullptr && fresh) {
       const std::string why = disagreement(*m, *fresh);
       EXPECT_TRUE(why.empty()) << "step " << step << ": " << why;
-      run.exact += sameBits(*m, *fresh) ? 1 : 0;
+      run.exact += sameContactBits(*m, *fresh) ? 1 : 0;
     }
   }
   return run;
@@ -396,16 +382,11 @@ TEST(CollisionPairCache, APairFoundApartIsAskedAgainOnlyOnceItCouldHaveClosedThe
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Manifold& m = x[i];
     const Manifold& n = y[i];
-    bool same =
-        m.a == n.a && m.b == n.b && m.normal == n.normal && m.pointCount == n.pointCount &&
+    const bool same =
+        m.a == n.a && m.b == n.b && sameContactBits(m, n) &&
         m.build.relativePose.position == n.build.relativePose.position &&
         m.build.relativePose.orientation.coeffs() == n.build.relativePose.orientation.coeffs() &&
         m.build.margin == n.build.margin;
-    for (std::size_t k = 0; same && k < m.pointCount; ++k) {
-      const ContactPoint& p = m.points[k];
-      const ContactPoint& q = n.points[k];
-      same = p.localA == q.localA && p.localB == q.localB && p.depth == q.depth;
-    }
     if (!same) {
       return ::testing::AssertionFailure()
              << "manifold " << i << " (" << m.a << ", " << m.b << ") differs";
