@@ -41,6 +41,26 @@ double mixRestitution(double a, double b) { return std::max(a, b); }
 // The softer surface decides how far the load shifts ahead of the contact.
 double mixRollingResistance(double a, double b) { return std::max(a, b); }
 
+// The constraints are built in level order, which reaches the manifolds, and their memories in
+// the contact cache, in an order no hardware prefetcher follows: in a pile of a thousand balls
+// the first read of each memory missed the cache, a quarter of building its constraint, so they
+// are asked for a few constraints ahead. What a constraint reads of either opens it: the pair,
+// the normal, the first points. (Asking ahead for the bodies, or for the memories that
+// storeImpulses writes, measured no cheaper.)
+constexpr std::size_t kPrefetchAhead = 4;
+constexpr std::size_t kPrefetchBytes = 256;
+
+template <class T>
+void prefetchOpening(const T* object) {
+#if defined(__GNUC__)
+  const char* bytes = reinterpret_cast<const char*>(object);
+  for (std::size_t offset = 0; offset < kPrefetchBytes && offset < sizeof(T); offset += 64)
+    __builtin_prefetch(bytes + offset);
+#else
+  (void)object;
+#endif
+}
+
 // I_w^-1 x. An isotropic body's world inverse inertia is c 1, whose product is c x: the same
 // value, less the additions of zeros (which can only turn a component of -0 into +0).
 Vec3 turnPerImpulse(const Body& body, const Vec3& x) {
@@ -203,7 +223,13 @@ void ImpulseSolver::prepare(std::span<const collision::Manifold> manifolds,
   std::size_t pointsUsed = 0;
   const Split split{splitContact, splitStatic};
   orderByLevel(manifolds);
-  for (const std::uint32_t index : levelOrder_) {
+  for (std::size_t k = 0; k < levelOrder_.size(); ++k) {
+    const std::uint32_t index = levelOrder_[k];
+    if (k + kPrefetchAhead < levelOrder_.size()) {
+      const std::uint32_t ahead = levelOrder_[k + kPrefetchAhead];
+      prefetchOpening(&manifolds[ahead]);
+      prefetchOpening(&memories[ahead]);
+    }
     const collision::Manifold& m = manifolds[index];
     buildConstraint(m, memories[index], h, split, points_.data() + pointsUsed,
                     constraints_.emplace_back());
