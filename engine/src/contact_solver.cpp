@@ -195,8 +195,8 @@ void ImpulseSolver::prepare(std::span<const collision::Manifold> manifolds,
     levelOrder_.clear();
     levelEnd_.clear();
     sweep_.clear();
-    batches_.clear();
-    lanePoints_.clear();
+    batchesUsed_ = 0;
+    lanePointsUsed_ = 0;
     return;
   }
   // One Gauss-Seidel iteration per substep keeps a stack of springs stable only while omega h
@@ -765,12 +765,24 @@ void setLane(LaneRow& to, std::size_t lane, const ImpulseSolver::Row& row) {
 // shares a moving body with another.
 void ImpulseSolver::buildLanes() {
   sweep_.clear();
-  batches_.clear();
-  lanePoints_.clear();
-  // At most a batch per constraint and a batch point per point: reserved, not touched, so that a
-  // pile being poured does not reallocate (and fault in) them at every doubling.
-  detail::reserveGrowing(batches_, constraints_.size());
-  detail::reserveGrowing(lanePoints_, points_.size());
+  batchesUsed_ = 0;
+  lanePointsUsed_ = 0;
+  // A batch has two lanes or more, so there is at most a batch per two constraints and a batch
+  // point per two points. Both are kept from step to step and only grown (by doubling, so that a
+  // pile being poured does not reallocate them at every step): addBatch writes every lane of
+  // what it takes, so zeroing them first, as building them from empty did, wrote each twice (a
+  // quarter of a megabyte a step in the 55-cube pyramid, a megabyte of batches and another of
+  // batch points in the 1,000-sphere pile).
+  const std::size_t batchRoom = (constraints_.size() + 1) / 2;
+  const std::size_t pointRoom = (points_.size() + 1) / 2;
+  if (batches_.size() < batchRoom) {
+    detail::reserveGrowing(batches_, batchRoom);
+    batches_.resize(batchRoom);
+  }
+  if (lanePoints_.size() < pointRoom) {
+    detail::reserveGrowing(lanePoints_, pointRoom);
+    lanePoints_.resize(pointRoom);
+  }
   if (settings_.contactSolver != ContactSolver::SoftStep || laneWidth() == LaneWidth::Scalar)
     return;
   std::uint32_t begin = 0;
@@ -798,36 +810,67 @@ void ImpulseSolver::buildLanes() {
     begin = end;
   }
   // Without a batch the plain sweep does the same work without the indirection.
-  if (batches_.empty()) sweep_.clear();
-  countLaneBatches(batches_.size());
-  // Once every batch is in: the room of lanePoints_ moves while it grows.
-  for (const LaneBatch& batch : batches_) {
-    for (std::uint32_t lane = 0; lane < batch.lanes; ++lane) {
-      Constraint& c = constraints_[batch.constraint[lane]];
-      c.lanePoints = lanePoints_.data() + batch.firstPoint;
-      c.lane = lane;
-    }
-  }
+  if (batchesUsed_ == 0) sweep_.clear();
+  countLaneBatches(batchesUsed_);
 }
 
 void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
   static_assert(collision::kMaxManifoldPoints <= kMaxLanePoints);
-  sweep_.push_back({static_cast<std::uint32_t>(batches_.size()), true});
-  LaneBatch& batch = batches_.emplace_back();
+  sweep_.push_back({static_cast<std::uint32_t>(batchesUsed_), true});
+  TUMBLE_ASSERT(members.size() >= 2 && batchesUsed_ < batches_.size());
+  LaneBatch& batch = batches_[batchesUsed_++];
   batch.lanes = static_cast<std::uint32_t>(members.size());
   batch.pointCount = static_cast<std::uint32_t>(constraints_[members[0]].pointCount);
-  batch.firstPoint = static_cast<std::uint32_t>(lanePoints_.size());
-  lanePoints_.resize(lanePoints_.size() + batch.pointCount);
+  batch.firstPoint = static_cast<std::uint32_t>(lanePointsUsed_);
+  lanePointsUsed_ += batch.pointCount;
+  TUMBLE_ASSERT(lanePointsUsed_ <= lanePoints_.size());
   LanePoint* points = lanePoints_.data() + batch.firstPoint;
-  // A lane out of use reads zeros and writes nothing.
+  const auto setPointLane = [](LanePoint& to, std::size_t lane, const Point& p) {
+    for (std::size_t r = 0; r < 3; ++r) setLane(to.rows[r], lane, p.rows[r]);
+    to.separation.lane[lane] = p.separation;
+    to.normalMass.lane[lane] = p.normalMass;
+    to.frictionMass.lane[lane] = p.frictionMass;
+    to.biasRate.lane[lane] = p.softness.biasRate;
+    to.massScale.lane[lane] = p.softness.massScale;
+    to.impulseScale.lane[lane] = p.softness.impulseScale;
+    to.anchorSpeed0.lane[lane] = p.anchorSpeed[0];
+    to.anchorSpeed1.lane[lane] = p.anchorSpeed[1];
+    to.normalImpulse.lane[lane] = p.normalImpulse;
+    to.tangentImpulse0.lane[lane] = p.tangentImpulse[0];
+    to.tangentImpulse1.lane[lane] = p.tangentImpulse[1];
+  };
+  // A lane out of use reads zeros and writes nothing: its bodies are a zero state, and its
+  // points, which may hold an earlier step's, are cleared.
   static const double idle[6] = {};
+  static const Point idlePoint = [] {
+    Point p;
+    p.softness = {0.0, 0.0, 0.0};
+    return p;
+  }();
   for (std::size_t lane = 0; lane < kLanes; ++lane) {
     batch.velocityA[lane] = batch.velocityB[lane] = const_cast<double*>(idle);
     batch.motionA[lane] = batch.motionB[lane] = idle;
   }
+  for (std::size_t lane = members.size(); lane < kLanes; ++lane) {
+    for (LaneVec* v :
+         {&batch.normal, &batch.tangent0, &batch.tangent1, &batch.centreRow.crossA,
+          &batch.centreRow.crossB, &batch.centreRow.angularA, &batch.centreRow.angularB}) {
+      setLane(*v, lane, Vec3::Zero());
+    }
+    for (LaneScalar* v :
+         {&batch.friction, &batch.splitDepth, &batch.inverseMassA, &batch.inverseMassB,
+          &batch.dynamicA, &batch.dynamicB, &batch.centreSeparation, &batch.centreMass,
+          &batch.centreBiasRate, &batch.centreMassScale, &batch.centreImpulseScale}) {
+      v->lane[lane] = 0.0;
+    }
+    batch.constraint[lane] = 0;
+    for (std::size_t i = 0; i < batch.pointCount; ++i) setPointLane(points[i], lane, idlePoint);
+  }
   for (std::size_t lane = 0; lane < members.size(); ++lane) {
     Constraint& c = constraints_[members[lane]];
     batch.constraint[lane] = members[lane];
+    c.lanePoints = points;
+    c.lane = static_cast<std::uint32_t>(lane);
     batch.velocityA[lane] = sixDoubles(c.a->linearVelocity_, c.a->angularVelocity_);
     batch.velocityB[lane] = sixDoubles(c.b->linearVelocity_, c.b->angularVelocity_);
     batch.motionA[lane] = sixDoubles(motion_[c.slotA].shift, motion_[c.slotA].turn);
@@ -847,22 +890,7 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
     batch.centreBiasRate.lane[lane] = c.centreSoftness.biasRate;
     batch.centreMassScale.lane[lane] = c.centreSoftness.massScale;
     batch.centreImpulseScale.lane[lane] = c.centreSoftness.impulseScale;
-    for (std::size_t i = 0; i < c.pointCount; ++i) {
-      const Point& p = c.points[i];
-      LanePoint& to = points[i];
-      for (std::size_t r = 0; r < 3; ++r) setLane(to.rows[r], lane, p.rows[r]);
-      to.separation.lane[lane] = p.separation;
-      to.normalMass.lane[lane] = p.normalMass;
-      to.frictionMass.lane[lane] = p.frictionMass;
-      to.biasRate.lane[lane] = p.softness.biasRate;
-      to.massScale.lane[lane] = p.softness.massScale;
-      to.impulseScale.lane[lane] = p.softness.impulseScale;
-      to.anchorSpeed0.lane[lane] = p.anchorSpeed[0];
-      to.anchorSpeed1.lane[lane] = p.anchorSpeed[1];
-      to.normalImpulse.lane[lane] = p.normalImpulse;
-      to.tangentImpulse0.lane[lane] = p.tangentImpulse[0];
-      to.tangentImpulse1.lane[lane] = p.tangentImpulse[1];
-    }
+    for (std::size_t i = 0; i < c.pointCount; ++i) setPointLane(points[i], lane, c.points[i]);
   }
 }
 

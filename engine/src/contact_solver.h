@@ -90,6 +90,10 @@ private:
     std::array<Row, 3> rows{};
   };
   struct Constraint {
+    // Left unset: buildConstraint writes every field, and the value-initialisation that
+    // constraints_.emplace_back() gave an aggregate zeroed each constraint first (1.3 MB a step
+    // in the 1,000-sphere pile).
+    Constraint() {}
     ManifoldMemory* memory;  // where storeImpulses() writes the point impulses
     Body* a;
     Body* b;
@@ -227,9 +231,11 @@ private:
     std::uint32_t index;  // into batches_ or constraints_
     bool isBatch;
   };
-  std::vector<SweepItem> sweep_;  // empty: the passes sweep constraints_ one by one
-  std::vector<LaneBatch> batches_;
-  std::vector<LanePoint> lanePoints_;
+  std::vector<SweepItem> sweep_;    // empty: the passes sweep constraints_ one by one
+  std::vector<LaneBatch> batches_;  // the first batchesUsed_ are this step's
+  std::size_t batchesUsed_ = 0;
+  std::vector<LanePoint> lanePoints_;  // the batches' points, the first lanePointsUsed_ this step
+  std::size_t lanePointsUsed_ = 0;
   LaneKernels kernels_{};
   std::vector<std::size_t> pushable_;  // the constraints solvePush visits (mayPush), in order
   std::span<Body* const> bodies_;      // by slot, as given to prepare, for this step
