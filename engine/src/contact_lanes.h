@@ -53,10 +53,9 @@ struct LaneBatch {
   double* velocityB[kLanes];
   const double* motionA[kLanes];
   const double* motionB[kLanes];
-  std::uint32_t constraint[kLanes];  // into ImpulseSolver::constraints_
-  std::uint32_t lanes = 0;           // lanes in use, from the first
-  std::uint32_t pointCount = 0;      // of every constraint of the batch
-  std::uint32_t firstPoint = 0;      // its points in the solver's LanePoint array
+  std::uint32_t lanes = 0;       // lanes in use, from the first
+  std::uint32_t pointCount = 0;  // of every constraint of the batch
+  std::uint32_t firstPoint = 0;  // its points in the solver's LanePoint array
 };
 
 struct LanePass {

@@ -863,12 +863,10 @@ void ImpulseSolver::addBatch(std::span<const std::uint32_t> members) {
           &batch.centreBiasRate, &batch.centreMassScale, &batch.centreImpulseScale}) {
       v->lane[lane] = 0.0;
     }
-    batch.constraint[lane] = 0;
     for (std::size_t i = 0; i < batch.pointCount; ++i) setPointLane(points[i], lane, idlePoint);
   }
   for (std::size_t lane = 0; lane < members.size(); ++lane) {
     Constraint& c = constraints_[members[lane]];
-    batch.constraint[lane] = members[lane];
     c.lanePoints = points;
     c.lane = static_cast<std::uint32_t>(lane);
     batch.velocityA[lane] = sixDoubles(c.a->linearVelocity_, c.a->angularVelocity_);
